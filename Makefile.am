@@ -120,7 +120,8 @@ src_ridecomfort_SOURCES += src/gnuplot.h src/gnuplot.c src/cli_figure.h src/cli_
 # the report as a deliverable (issue 15): one document, summary.md and report.html;
 # provenance.c gives every output its version, command line, parameter hash and date
 src_ridecomfort_SOURCES += src/provenance.h src/provenance.c src/report.h src/report_doc.h \
-	src/report_doc.c src/report_levers.c src/report_paper.c src/report_breakdown.c
+	src/report_doc.c src/report_levers.c src/report_paper.c src/report_breakdown.c \
+	src/report_audit.c
 src_ridecomfort_LDADD += $(NETTLE_LIBS)
 src_ridecomfort_CFLAGS += $(NETTLE_CFLAGS)
 TAP_SHELL_TESTS += tests/report.sh tests/report-html.sh

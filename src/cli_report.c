@@ -16,6 +16,9 @@
 #include "report.h"
 
 #define REPORT_MAX_SPEEDS RC_REPORT_MAX_SPEEDS
+/* The audit's full factorial (8192 runs a speed) is on unless --no-audit:
+ * BENCHMARKS.md has the time it adds. */
+#define RC_REPORT_AUDIT_DEFAULT 1
 
 /* What the report wrote, for the progress lines and summary.md's file list. */
 typedef struct {
@@ -50,12 +53,11 @@ static void csv_number(rc_buf *b, double x)
   rc_buf_number(b, x);
 }
 
-/* %.17g in the C locale, for numbers that must read back exactly. */
+/* rc_num's shortest text that reads back exactly, as `doe -o` writes responses.csv. */
 static void csv_exact(rc_buf *b, double x)
 {
-  char t[40];
-  snprintf(t, sizeof t, ",%.17g", x);
-  rc_buf_puts(b, t);
+  rc_buf_puts(b, ",");
+  rc_buf_num(b, x);
 }
 
 static void csv_design_header(rc_buf *b, const rc_design *d)
@@ -182,6 +184,24 @@ static void comfort_words(double a, char *buf, size_t size)
                             rc_comfort_names[k]);
 }
 
+/* What an Annex C label is attached to (rc_cli_comfort_basis, as eval prints it
+ * under its values), as one sentence for the document. */
+static const char *comfort_basis(rc_weighting w, char *buf, size_t size)
+{
+  FILE *f = fmemopen(buf, size, "w");
+  buf[0] = '\0';
+  if (!f)
+    return buf;
+  rc_cli_comfort_basis(w, "", f);
+  fclose(f);
+  buf[size - 1] = '\0';
+  for (char *c = buf; *c; ++c)
+    if (*c == '\n')
+      *c = c[1] ? ' ' : '\0';
+  buf[0] = (char)(buf[0] == 'c' ? 'C' : buf[0]);   /* "comfort reactions ..." opens it */
+  return buf;
+}
+
 /* What the report has to say it from. */
 typedef struct {
   rc_doc *doc;
@@ -191,6 +211,7 @@ typedef struct {
   size_t n;
   const rc_report_levers *levers;
   const rc_provenance *prov;
+  rc_report_audit *audit;   /* NULL: --no-audit */
   char vehicle[256];
   char prov_line[RC_PROVENANCE_COMMAND_MAX + 256];
 } report_ctx;
@@ -203,33 +224,36 @@ static const char *road_text(const rc_cli_model *m, char *buf, size_t size)
   return buf;
 }
 
-/* The ride at each speed, with ISO 2631-1 Annex C's reaction on the seat value only. */
+/* The ride at each speed, with ISO 2631-1 Annex C's reaction: the seat's, and the
+ * rail's as guidance only (rc_cli_comfort_basis says why). */
 static void emit_ride(report_ctx *r)
 {
   const rc_cli_model *m = &r->e->o->m;
   const rc_report_levers *L = r->levers;
   const int weighted = m->cond.weighting != RC_WEIGHT_NONE;
   const char *w = rc_weighting_labels[m->cond.weighting];
+  char basis[1024];
   rc_doc_heading(r->doc, 3, "The ride");
   if (weighted)
     rc_doc_para(r->doc, "Seat a_w: the %s-weighted r.m.s. of the vertical acceleration at the "
-                "seat-occupant interface (z_d, eq. 17), %g-%g Hz. The comfort reaction is ISO "
-                "2631-1 Annex C's, attached to that seat value (Annex C is given for overall "
-                "vibration total values; this model has the vertical axis only, so read it as "
-                "the vertical part). The seat-rail value (eq. 4) is guidance only: no band.",
-                w, m->cond.f1, m->cond.f2);
+                "seat-occupant interface (z_d, eq. 17), %g-%g Hz; rail a_w: the same at the "
+                "seat's mounting point (eq. 4). %s", w, m->cond.f1, m->cond.f2,
+                comfort_basis(m->cond.weighting, basis, sizeof basis));
   else
     rc_doc_para(r->doc, "Seat a_w here is unweighted (--weighting none): ISO 2631-1's comfort "
                 "reactions apply to weighted values only, so none is given.");
-  rc_doc_table(r->doc, weighted ? "rrlr" : "rrr", weighted
-               ? "speed (km/h)\tseat a_w (m/s^2)\tcomfort reaction (seat, %s)\trail a_w (m/s^2), guidance only"
-               : "speed (km/h)\tseat r.m.s. (m/s^2)\trail r.m.s. (m/s^2)", w);
+  if (weighted)
+    rc_doc_table(r->doc, "rrlrl", "speed (km/h)\tseat a_w (m/s^2)\tcomfort reaction (seat "
+                 "surface z_d, %s)\trail a_w (m/s^2)\trail reaction (%s), guidance only", w, w);
+  else
+    rc_doc_table(r->doc, "rrr", "speed (km/h)\tseat r.m.s. (m/s^2)\trail r.m.s. (m/s^2)");
   for (size_t v = 0; v < r->n; ++v) {
-    char words[160];
+    char words[160], rail[160];
     comfort_words(L->nominal[v].seat, words, sizeof words);
+    comfort_words(L->nominal[v].rail, rail, sizeof rail);
     if (weighted)
-      rc_doc_row(r->doc, "%g\t%.4f\t%s\t%.4f", r->speeds[v], L->nominal[v].seat, words,
-                 L->nominal[v].rail);
+      rc_doc_row(r->doc, "%g\t%.4f\t%s\t%.4f\t%s (guidance only)", r->speeds[v],
+                 L->nominal[v].seat, words, L->nominal[v].rail, rail);
     else
       rc_doc_row(r->doc, "%g\t%.4f\t%.4f", r->speeds[v], L->nominal[v].seat, L->nominal[v].rail);
   }
@@ -244,9 +268,10 @@ static void emit_ride(report_ctx *r)
     const double need = 100 * (calm / seat - 1);
     const double lever = fmin(rc_report_lever_change(L, best, 0, v),
                               rc_report_lever_change(L, best, 1, v));
-    rc_doc_item(r->doc, "At %g km/h the seat is above \"%s\" (%.4f m/s^2): it must fall %.1f %% "
-                "to reach %.3f m/s^2. **Recommendation:** %s; the strongest lever alone, %s, "
-                "gives %+.1f %%.", r->speeds[v], rc_comfort_names[0], seat, -need, calm,
+    rc_doc_item(r->doc, "At %g km/h the seat is above \"%s\" (%.4f m/s^2, %s-weighted at the "
+                "seat surface): it must fall %.1f %% to reach %.3f m/s^2. **Recommendation:** "
+                "%s; the strongest lever alone, %s, gives %+.1f %%.", r->speeds[v],
+                rc_comfort_names[0], seat, w, -need, calm,
                 lever <= need ? "one lever is enough" : "combine levers (below)",
                 rc_factor_table[best].name, lever);
   }
@@ -254,8 +279,9 @@ static void emit_ride(report_ctx *r)
   for (size_t v = 0; v < r->n; ++v)
     calm_speeds += L->nominal[v].seat < calm;
   if (calm_speeds == r->n)
-    rc_doc_item(r->doc, "The seat is \"%s\" at every speed. **Recommendation:** keep the "
-                "design; use the levers below only against the trade-offs.", rc_comfort_names[0]);
+    rc_doc_item(r->doc, "The seat is \"%s\" (%s-weighted at the seat surface) at every speed. "
+                "**Recommendation:** keep the design; use the levers below only against the "
+                "trade-offs.", rc_comfort_names[0], w);
 }
 
 static void emit_provenance(report_ctx *r)
@@ -393,16 +419,22 @@ static void md_speeds(rc_buf *md, int (*sig)[RC_DOE_MAX_COLS], const double *spe
   rc_buf_puts(md, " km/h)");
 }
 
-/* A table header's column a speed, "\t<head>30 km/h", each aligned `a`. */
-static void speed_columns(rc_buf *row, char *align, char a, const char *head,
-                          const double *speeds, size_t n)
+/* A table of `lead` columns (aligned `lead_align`), then one a speed, "<head>30
+ * km/h", each aligned `a`. row is the caller's buffer for the rows, left empty. */
+static void speed_table(rc_doc *doc, const double *speeds, size_t n, rc_buf *row,
+                        const char *lead_align, const char *lead, char a, const char *head)
 {
-  size_t used = strlen(align);
-  for (size_t v = 0; v < n; ++v) {
+  char align[REPORT_MAX_SPEEDS + 8];
+  size_t used = (size_t)snprintf(align, sizeof align, "%s", lead_align);
+  row->length = 0;
+  rc_buf_puts(row, lead);
+  for (size_t v = 0; v < n && used + 1 < sizeof align; ++v) {
     rc_buf_printf(row, "\t%s%g km/h", head, speeds[v]);
     align[used++] = a;
   }
   align[used] = '\0';
+  rc_doc_table(doc, align, "%s", row->data ? row->data : "");
+  row->length = 0;
 }
 
 /* One response across the speeds: a table of t ranked by the largest |t|, then in
@@ -454,10 +486,7 @@ static int emit_findings(report_ctx *r, size_t k)
               "**bold** is significant.");
   rc_buf row;
   rc_buf_init(&row);
-  char align[REPORT_MAX_SPEEDS + 3] = "rl";
-  rc_buf_puts(&row, "rank\tfactor");
-  speed_columns(&row, align, 'r', "t @ ", speeds, n);
-  rc_doc_table(r->doc, align, "%s", row.data);
+  speed_table(r->doc, speeds, n, &row, "rl", "rank\tfactor", 'r', "t @ ");
   for (size_t i = 0; i < nc; ++i) {
     size_t c = order[i];
     row.length = 0;
@@ -526,10 +555,7 @@ static int emit_other_responses(report_ctx *r)
               "experiment, strongest first, with t; effects.csv has every effect.");
   rc_buf row;
   rc_buf_init(&row);
-  char align[REPORT_MAX_SPEEDS + 2] = "l";
-  rc_buf_puts(&row, "response");
-  speed_columns(&row, align, 'l', "", r->speeds, r->n);
-  rc_doc_table(r->doc, align, "%s", row.data ? row.data : "");
+  speed_table(r->doc, r->speeds, r->n, &row, "l", "response", 'l', "");
   for (size_t k = 2; k < RC_N_RESPONSES; ++k) {
     row.length = 0;
     rc_buf_printf(&row, "%s (%s, %s)", rc_response_names[k], rc_response_words[k],
@@ -598,7 +624,7 @@ static int report_figures(report_log *log, rc_fig_engine *e, rc_fig_opts *po, rc
   po->m.cond.speed_kmh = speeds[n / 2];
   static const struct { int kind; const char *name; } more[] = {
     {RC_FIG_SPEED, "speed.png"}, {RC_FIG_TRANSFER, "transfer.png"}, {RC_FIG_WEIGHTING, "weighting.png"},
-    {RC_FIG_BREAKDOWN, "breakdown.png"},
+    {RC_FIG_BREAKDOWN, "breakdown.png"}, {RC_FIG_EFFECTS_MAP, "effects-map-seat.png"},
   };
   for (size_t i = 0; i < sizeof more / sizeof more[0]; ++i) {
     rc_io_join(path, sizeof path, log->dir, more[i].name);
@@ -649,6 +675,45 @@ static int emit_breakdown(report_ctx *r)
   return RC_EXIT_OK;
 }
 
+/* "Can the 32-run study be trusted?" (issue 14 item 4): the audit's verdicts
+ * (report_audit.c) and the effects map, where the ranking of the factors moves with
+ * speed. */
+static void emit_trust(report_ctx *r)
+{
+  const rc_cli_model *m = &r->e->o->m;
+  rc_doc_heading(r->doc, 2, "Can the 32-run study be trusted?");
+  if (r->audit) {
+    rc_report_audit_emit(r->doc, r->audit);
+  } else {
+    rc_buf list;
+    rc_buf_init(&list);
+    for (size_t v = 0; v < r->n; ++v)
+      rc_buf_printf(&list, "%s%g", v ? "," : "", r->speeds[v]);
+    rc_doc_para(r->doc, "The audit against the full factorial was not run (--no-audit): "
+                "`ridecomfort doe audit --speeds %s` runs it.", list.data ? list.data : "");
+    rc_buf_free(&list);
+  }
+  char caption[1024];
+  snprintf(caption, sizeof caption, "Main effects of the paper's 32 runs on the seat a_w "
+           "against speed, 10-150 km/h, each speed scaled by its largest |effect| (dots: the "
+           "largest), %s, road %s, %s weighting: a dashed line where the largest changes",
+           r->vehicle, m->road, rc_weighting_labels[m->cond.weighting]);
+  rc_doc_figure(r->doc, "effects-map-seat.png", caption, r->prov_line);
+}
+
+/* The executive summary's line on the audit. */
+static void emit_trust_summary(report_ctx *r)
+{
+  if (!r->audit)
+    return;
+  size_t reliable, all = rc_report_audit_count(r->audit, &reliable);
+  rc_doc_heading(r->doc, 3, "The 32-run study");
+  rc_doc_para(r->doc, "Against the full 8192-run factorial, the paper's 32-run study is "
+              "reliable for seat and rail in %zu of %zu cases (a response at a speed); "
+              "\"Can the 32-run study be trusted?\" gives each verdict and its reasons.",
+              reliable, all);
+}
+
 static int report_document(report_log *log, report_ctx *r)
 {
   const rc_cli_model *m = &r->e->o->m;
@@ -657,6 +722,7 @@ static int report_document(report_log *log, report_ctx *r)
   rc_doc_heading(r->doc, 2, "Executive summary");
   emit_ride(r);
   rc_report_levers_emit(r->doc, r->levers, 3);
+  emit_trust_summary(r);
   emit_vehicle(r);
   int rc = emit_properties(r, log);
   emit_design(r);
@@ -664,6 +730,8 @@ static int report_document(report_log *log, report_ctx *r)
     rc = emit_findings(r, k);
   if (rc == RC_EXIT_OK)
     rc = emit_other_responses(r);
+  if (rc == RC_EXIT_OK)
+    emit_trust(r);
   if (rc == RC_EXIT_OK)
     rc = emit_breakdown(r);
   rc_report_run run = {m, r->st, r->speeds, r->n, r->levers};
@@ -727,7 +795,7 @@ static const char report_usage[] =
     "  -h, --help             show this help and exit\n\n";
 
 static int parse_report_args(rc_fig_opts *o, int argc, char **argv, int *force,
-                             int *speeds_given)
+                             int *speeds_given, int *audit)
 {
   for (int i = 1; i < argc; ++i) {
     if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
@@ -737,6 +805,10 @@ static int parse_report_args(rc_fig_opts *o, int argc, char **argv, int *force,
     }
     if (!strcmp(argv[i], "--force")) {
       *force = 1;
+      continue;
+    }
+    if (!strcmp(argv[i], "--audit") || !strcmp(argv[i], "--no-audit")) {
+      *audit = argv[i][2] == 'a';
       continue;
     }
     if (!strncmp(argv[i], "--speed", 7) && (argv[i][7] == '\0' || argv[i][7] == '='))
@@ -766,15 +838,18 @@ static int parse_report_args(rc_fig_opts *o, int argc, char **argv, int *force,
 }
 
 static int report_run(rc_fig_opts *o, rc_fig_engine *e, rc_io_outdir *od, const double *speeds,
-                      size_t n, const rc_provenance *prov)
+                      size_t n, const rc_provenance *prov, int want_audit)
 {
-  report_log log = {od->tmp, 0, 4 + 5 * n + 4 + 2, {{0}}, 0};
+  report_log log = {od->tmp, 0, 4 + 5 * n + 5 + 2, {{0}}, 0};
+  /* first, so that its full factorial runs while the DOE and the figures are made */
+  rc_report_audit *audit = want_audit ? rc_report_audit_start(&o->m.params, &o->m.cond,
+                                                              o->m.range, speeds, n) : NULL;
   rc_fig_study st[REPORT_MAX_SPEEDS];
   memset(st, 0, sizeof st);
   rc_report_levers *levers = malloc(sizeof *levers);
   report_ctx *r = calloc(1, sizeof *r);
-  int rc = levers && r && (r->doc = rc_doc_alloc()) ? RC_EXIT_OK
-                                                    : (rc_error("out of memory"), RC_EXIT_FAILURE);
+  int rc = levers && r && (r->doc = rc_doc_alloc()) && (audit || !want_audit)
+               ? RC_EXIT_OK : (rc_error("out of memory"), RC_EXIT_FAILURE);
   rc_status s = RC_OK;
   if (rc == RC_EXIT_OK)
     s = rc_fig_study_run(st, n, speeds, &o->m.params, &o->m.cond, o->m.range, NULL);
@@ -786,18 +861,18 @@ static int report_run(rc_fig_opts *o, rc_fig_engine *e, rc_io_outdir *od, const 
     rc = RC_EXIT_FAILURE;
   }
   if (rc == RC_EXIT_OK) {
-    r->e = e;
-    r->st = st;
-    r->speeds = speeds;
-    r->n = n;
-    r->levers = levers;
-    r->prov = prov;
+    *r = (report_ctx){.doc = r->doc, .e = e, .st = st, .speeds = speeds, .n = n,
+                      .levers = levers, .prov = prov, .audit = audit};
     rc_provenance_vehicle(r->vehicle, sizeof r->vehicle, &o->m);
     rc_provenance_line(r->prov_line, sizeof r->prov_line, prov);
     rc = write_doe_tables(&log, st, n);
   }
   if (rc == RC_EXIT_OK)
     rc = report_figures(&log, e, o, st, speeds, n);
+  size_t bad_run = 0;
+  if (rc == RC_EXIT_OK && audit && (s = rc_report_audit_wait(audit, &bad_run)) != RC_OK)
+    rc = (rc_error("report: the audit's full factorial failed at run %zu: %s", bad_run + 1,
+                   rc_strerror(s)), RC_EXIT_FAILURE);
   if (rc == RC_EXIT_OK)
     rc = report_document(&log, r);
   if (rc == RC_EXIT_OK)
@@ -806,6 +881,7 @@ static int report_run(rc_fig_opts *o, rc_fig_engine *e, rc_io_outdir *od, const 
     rc_doc_free(r->doc);
   free(r);
   free(levers);
+  rc_report_audit_free(audit);
   for (size_t v = 0; v < n; ++v)
     rc_fig_study_free(&st[v]);
   if (rc == RC_EXIT_OK)
@@ -829,8 +905,8 @@ int rc_cmd_report(int argc, char **argv)
   }
   rc_fig_opts_init(o);
   o->m.max_speeds = RC_MAX_SPEEDS;
-  int force = 0, speeds_given = 0;
-  int rc = parse_report_args(o, argc, argv, &force, &speeds_given);
+  int force = 0, speeds_given = 0, audit = RC_REPORT_AUDIT_DEFAULT;
+  int rc = parse_report_args(o, argc, argv, &force, &speeds_given, &audit);
   rc_provenance prov;
   if (rc == RC_EXIT_OK && rc_provenance_init(&prov, argc, argv, &o->m.params)) {
     rc_error("report: SOURCE_DATE_EPOCH: '%s' is not a number of seconds",
@@ -852,7 +928,7 @@ int rc_cmd_report(int argc, char **argv)
     if (rc != RC_EXIT_OK)
       rc_error("%s", e->msg);
     else
-      rc = report_run(o, e, &od, speeds, n, &prov);
+      rc = report_run(o, e, &od, speeds, n, &prov, audit);
     rc_fig_engine_close(e);
   }
   rc_io_outdir_close(&od);

@@ -62,4 +62,25 @@ rc_status rc_report_paper_emit(rc_doc *doc, const rc_report_run *r);
 rc_status rc_report_breakdown_emit(rc_doc *doc, const rc_report_run *r, rc_eval *ev,
                                    const rc_modal *modal);
 
+/* "Can the 32-run study be trusted?" (report_audit.c, issue 14 item 4): the audit of
+ * `doe audit` (audit.h), the paper's 32 runs against the full 2^13 factorial around
+ * `center`, for seat and rail at each speed. It runs on a thread of its own from
+ * rc_report_audit_start (in the caller, when no thread can be made) until
+ * rc_report_audit_wait; NULL when out of memory or n > RC_REPORT_MAX_SPEEDS. */
+#define RC_REPORT_AUDIT_RESPONSES 2   /* seat, rail: doe audit's default */
+typedef struct rc_report_audit rc_report_audit;
+rc_report_audit *rc_report_audit_start(const rc_params *center, const rc_conditions *c,
+                                       double range, const double *speeds, size_t n);
+/* RC_OK, or the audit's failure (the full factorial's run in *failed_run). */
+rc_status rc_report_audit_wait(rc_report_audit *j, size_t *failed_run);
+void rc_report_audit_free(rc_report_audit *j);   /* waits first; NULL: no-op */
+/* Wall-clock seconds the audit took on its thread. */
+double rc_report_audit_seconds(const rc_report_audit *j);
+/* How many (response, speed) audits there are; *reliable of them say reliable. */
+size_t rc_report_audit_count(const rc_report_audit *j, size_t *reliable);
+/* The section's text after its heading: what was audited, a table of verdicts with
+ * Kendall tau and the factors the two disagree on, each verdict line
+ * (rc_audit_verdict, as `doe audit` prints it) and a recommendation. */
+void rc_report_audit_emit(rc_doc *doc, const rc_report_audit *j);
+
 #endif

@@ -371,13 +371,13 @@ for v in 30 60 90; do
   figures="$figures psd-${v}kmh.png pareto-seat-${v}kmh.png pareto-rail-${v}kmh.png"
   figures="$figures effects-seat-${v}kmh.png effects-rail-${v}kmh.png"
 done
-figures="$figures speed.png transfer.png weighting.png breakdown.png"
+figures="$figures speed.png transfer.png weighting.png breakdown.png effects-map-seat.png"
 only_files "report writes exactly the listed files" rep design.csv responses.csv effects.csv \
   modes.csv summary.md report.html $figures
 bad=""
 for f in $figures; do [ "$(png_size rep/$f)" = "480 360" ] || bad="$bad $f"; done
 [ -z "$bad" ]; ok $? "every report figure is a 480x360 PNG (bad:$bad)"
-[ "$(grep -c '^report: ' err)" -eq 25 ]; ok $? "progress on stderr, a line a file"
+[ "$(grep -c '^report: ' err)" -eq 26 ]; ok $? "progress on stderr, a line a file"
 [ "$(wc -l <rep/responses.csv)" -eq $((32 * 3 + 1)) ]; ok $? "responses.csv: 32 runs x 3 speeds"
 head -1 rep/responses.csv | grep -q '^run,speed_kmh,k_t,k_sf,k_sr,c_sf,c_sr,k_e,c_e,k_d,c_d,l_d,d_d,l_e,d_e,seat,rail,z_b,alpha_b,theta_b,z_e,alpha_e,theta_e,tyre_load_1,tyre_load_2,tyre_load_3,tyre_load_4,tyre_load_ratio_1,tyre_load_ratio_2,tyre_load_ratio_3,tyre_load_ratio_4,travel_1,travel_2,travel_3,travel_4,cushion,mount_defl_1,mount_defl_2,mount_defl_3$'
 ok $? "responses.csv has the DOE columns"

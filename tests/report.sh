@@ -56,12 +56,19 @@ bad=""
 for v in 30 60; do
   "$rc" eval --speed $v --format json >e$v.json
   seat=$(json_num e$v.json seat_rms) rail=$(json_num e$v.json rail_rms)
-  row=$(printf '| %s | %.4f | not uncomfortable | %.4f |' $v "$seat" "$rail")
+  # eval's reactions, joined as the report joins overlapping bands
+  words() { sed -n "s/.*\"$1\": \[\([^]]*\)\].*/\1/p" e$v.json | sed 's/"//g'; }
+  row=$(printf '| %s | %.4f | %s | %.4f | %s (guidance only) |' $v "$seat" "$(words seat)" "$rail" "$(words rail)")
   grep -qxF "$row" $md || bad="$bad $v"
 done
-[ -z "$bad" ]; ok $? "the ride table is eval's seat and rail a_w, seat with its reaction (bad:$bad)"
-grep -q 'comfort reaction (seat, Wb) | rail a_w (m/s^2), guidance only' $md
-ok $? "the comfort reaction names weighting and point; the rail is guidance only"
+[ -z "$bad" ]; ok $? "the ride table is eval's seat and rail a_w and reactions, the rail's guidance only (bad:$bad)"
+grep -q '| comfort reaction (seat surface z_d, Wb) | rail a_w (m/s^2) | rail reaction (Wb), guidance only |' $md
+ok $? "the comfort reactions name weighting and point; the rail's is guidance only"
+basis=$("$rc" eval --speed 60 | sed -n '/^  comfort reactions/,/guidance only\.$/p' | sed 's/^  //' | tr '\n' ' ' | sed 's/ $//; s/^c/C/')
+grep -qF "$basis" $md
+ok $? "summary.md states the basis of the reactions as eval does (rc_cli_comfort_basis)"
+grep -q 'above "not uncomfortable" (0.[0-9]* m/s^2, Wb-weighted at the seat surface)\|"not uncomfortable" (Wb-weighted at the seat surface) at every speed' $md
+ok $? "the recommendation's band names its weighting and point"
 
 # -------------------- the levers: the model run at +-30 %, values computed here by hand
 # c_sr scales c_s2 and c_s4 (3800 N s/m): +30 % is 4940, -30 % is 2660; k_t the four
@@ -109,6 +116,50 @@ grep -q '^- Run by run: Table 1 is the paper.s vehicle' other/summary.md
 ok $? "another vehicle is not compared run by run"
 grep -qF '| **k_d** | **30000** | N/m |' other/summary.md; ok $? "a changed parameter is bold in the table"
 grep -q '^# Ride comfort report: default vehicle (modified)$' other/summary.md; ok $? "the title says the vehicle was modified"
+
+# ----------------------------- can the 32-run study be trusted? (doe audit, separately)
+"$rc" doe audit --speeds 30,60 >audit.txt 2>/dev/null; ok $? "doe audit at the report's speeds"
+"$rc" doe audit --speeds 30,60 --format json >audit.json 2>/dev/null
+grep -q '^## Can the 32-run study be trusted?$' $md; ok $? "the audit's section is there"
+sed -n 's/^  Verdict: \(.*\)$/- Verdict: \1/p' audit.txt >want-verdicts
+grep '^- Verdict: ' $md >got-verdicts
+[ "$(wc -l <want-verdicts)" -eq 4 ] && cmp -s want-verdicts got-verdicts
+ok $? "the four verdict lines (seat, rail at 30, 60 km/h) are doe audit's, word for word"
+grep -q '^- Verdict: the 32-run study is \(not \)\{0,1\}reliable for this car at 60 km/h (seat), because ' $md
+ok $? "a verdict reads as the manager's line"
+py_check "the verdict table: reliable, Kendall tau and the disagreeing factors as doe audit's JSON gives them" audit.json $md <<'EOF'
+import json, sys
+audits = json.load(open(sys.argv[1]))["audits"]
+sec = open(sys.argv[2]).read().split("## Can the 32-run study be trusted?", 1)[1].split("\n## ", 1)[0]
+rows = [l for l in sec.splitlines() if l.startswith("| seat |") or l.startswith("| rail |")]
+assert len(rows) == len(audits) == 4, "%d rows, %d audits" % (len(rows), len(audits))
+def listed(a, which):
+    top = max(abs(f["full"]["effect"]) for f in a["factors"])
+    out = []
+    for f in a["factors"]:
+        fr, fu = f["fraction"]["significant"], f["full"]["significant"]
+        if which == 0 and fr and not fu:
+            out.append(f["factor"])
+        if which == 1 and fu and not fr:
+            out.append("%s %.0f %%" % (f["factor"], 100 * abs(f["full"]["effect"]) / top))
+    return ", ".join(out) or "none"
+for a in audits:
+    want = [a["response"], "%g" % a["speed_kmh"], "reliable" if a["reliable"] else "**not reliable**",
+            "%.2f" % a["kendall_tau"], listed(a, 0), listed(a, 1)]
+    hit = [r for r in rows if [c.strip() for c in r.strip("|").split(" | ")][:2] == want[:2]]
+    assert hit, "no row for %s at %s" % tuple(want[:2])
+    got = [c.strip() for c in hit[0].strip().strip("|").split(" | ")]
+    assert got == want, "row %s, want %s" % (got, want)
+EOF
+sed -n '/^## Can the 32-run study be trusted?/,/^## Where/p' $md | grep -q '^!\[effects-map-seat.png\](effects-map-seat.png)' &&
+  grep -q '^\*Figure [0-9]*: Main effects of the paper.s 32 runs on the seat a_w against speed, 10-150 km/h' $md
+ok $? "the effects map is in the section, captioned"
+grep -q '^### The 32-run study' $md && grep -q 'reliable for seat and rail in [0-4] of 4 cases' $md
+ok $? "the executive summary counts the reliable cases"
+"$rc" report -o noaudit --speed 60 --size 320x200 --no-audit >/dev/null 2>&1
+grep -qF 'was not run (--no-audit): `ridecomfort doe audit --speeds 60` runs it' noaudit/summary.md &&
+  ! grep -q '^- Verdict: ' noaudit/summary.md && [ -s noaudit/effects-map-seat.png ]
+ok $? "--no-audit: no verdict, the command that gives one, the effects map still drawn"
 
 # ------------------------------------------------ where a_w comes from (breakdown)
 # the seat's band shares add up to 100 % at each speed, and the claim's verdict is
