@@ -102,8 +102,10 @@ static void csv_responses(rc_buf *b, const rc_design *d, const double *resp, con
         rc_cli_level_text(b, x[f]);
       }
       const double *y = resp + (r * n_speeds + k) * RC_N_RESPONSES;
-      for (int j = 0; j < RC_N_RESPONSES; ++j)
-        rc_buf_printf(b, ",%.17g", y[j]);   /* as report's responses.csv (cli_report.c) */
+      for (int j = 0; j < RC_N_RESPONSES; ++j) {   /* as report's responses.csv (cli_report.c) */
+        rc_buf_puts(b, ",");
+        rc_buf_num(b, y[j]);
+      }
       rc_buf_printf(b, "\n");
     }
   }
