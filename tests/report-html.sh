@@ -16,6 +16,8 @@ html=rep/report.html
 figures=$(grep -c '<figure id=' $html)
 pngs=$(ls rep/*.png | wc -l)
 [ "$figures" -eq "$pngs" ] && [ "$figures" -ge 8 ]; ok $? "every PNG of the directory is a figure of the report ($figures of $pngs)"
+grep -q '<figure id="effects-map-seat.png">' $html && grep -q '<h2>Can the 32-run study be trusted?</h2>' $html
+ok $? "report.html has the audit's section and the effects map"
 
 # ---------------------------------------------------- self-contained, as text
 refs=$(grep -Eio 'https?:|ftp:|file:|<script|<link|<iframe|<object|<embed|@import|url\(|href=|src="[^d][^"]*"' $html | sort -u | tr '\n' ' ')
@@ -63,6 +65,7 @@ fi
 # --------------------------------------------------------- in the browser
 chromium=$(command -v chromium || command -v chromium-browser) || {
   for d in "screenshot is not blank" "every figure is drawn, each area non-uniform" \
+           "the effects map is drawn where its figure is, a heat map of reds and blues" \
            "prints on A4" "the print holds every figure"; do skip "$d" "chromium is not installed"; done
   done_testing
 }
@@ -157,6 +160,31 @@ for top, bottom in areas:
     for r in a[top:bottom + 1]:
         colours.update(r[x:x + 3] for x in range(0, len(r), bpp))
     assert len(colours) >= 16, "a uniform figure area at rows %d-%d" % (top, bottom)
+EOF
+# the effects map (issue 14), by its place among the figures: its area is drawn, in
+# the heat map's colours (saturated reds and blues), where the blank page has white
+py_check "the effects map is drawn where its figure is, a heat map of reds and blues" page.png blank.png $html <<'EOF'
+import re, sys
+sys.path.insert(0, ".")
+from pngrows import rows_of
+_, _, bpp, a = rows_of(sys.argv[1])
+_, _, _, b = rows_of(sys.argv[2])
+ids = re.findall(r'<figure id="([^"]*)">', open(sys.argv[3]).read())
+k = ids.index("effects-map-seat.png")
+areas = []
+for y, (ra, rb) in enumerate(zip(a, b)):
+    if ra != rb:
+        if areas and y - areas[-1][1] <= 8:
+            areas[-1][1] = y
+        else:
+            areas.append([y, y])
+top, bottom = areas[k]
+px = [ra[x:x + 3] for ra, rb in zip(a[top:bottom + 1], b[top:bottom + 1])
+      for x in range(0, len(ra), bpp) if ra[x:x + 3] != rb[x:x + 3]]   # the figure's own
+red = sum(1 for p in px if p[0] > p[2] + 80)
+blue = sum(1 for p in px if p[2] > p[0] + 40)
+print("effects map: figure %d of %d, rows %d-%d, %d red and %d blue pixels" % (k + 1, len(ids), top, bottom, red, blue))
+assert red > 0.03 * len(px) and blue > 0.002 * len(px), "not a heat map"   # others: red < 2 %
 EOF
 browse page.html --no-pdf-header-footer --print-to-pdf="$tmp/page.pdf"
 # A4 is 595.28 x 841.89 pt; Chromium rounds it to its own units

@@ -156,10 +156,13 @@ sed -n '/^## Can the 32-run study be trusted?/,/^## Where/p' $md | grep -q '^!\[
 ok $? "the effects map is in the section, captioned"
 grep -q '^### The 32-run study' $md && grep -q 'reliable for seat and rail in [0-4] of 4 cases' $md
 ok $? "the executive summary counts the reliable cases"
-"$rc" report -o noaudit --speed 60 --size 320x200 --no-audit >/dev/null 2>&1
+"$rc" report -o noaudit --speed 60 --size 320x200 --no-audit --keep-script >/dev/null 2>&1
 grep -qF 'was not run (--no-audit): `ridecomfort doe audit --speeds 60` runs it' noaudit/summary.md &&
   ! grep -q '^- Verdict: ' noaudit/summary.md && [ -s noaudit/effects-map-seat.png ]
 ok $? "--no-audit: no verdict, the command that gives one, the effects map still drawn"
+grep -q "title 'Main effects of the seat r.m.s." noaudit/effects-map-seat.gp &&
+  grep -q 'with image' noaudit/effects-map-seat.gp
+ok $? "effects-map-seat.png is plot effects-map's heat map of the seat"
 
 # ------------------------------------------------ where a_w comes from (breakdown)
 # the seat's band shares add up to 100 % at each speed, and the claim's verdict is
