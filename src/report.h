@@ -74,8 +74,6 @@ rc_report_audit *rc_report_audit_start(const rc_params *center, const rc_conditi
 /* RC_OK, or the audit's failure (the full factorial's run in *failed_run). */
 rc_status rc_report_audit_wait(rc_report_audit *j, size_t *failed_run);
 void rc_report_audit_free(rc_report_audit *j);   /* waits first; NULL: no-op */
-/* Wall-clock seconds the audit took on its thread. */
-double rc_report_audit_seconds(const rc_report_audit *j);
 /* How many (response, speed) audits there are; *reliable of them say reliable. */
 size_t rc_report_audit_count(const rc_report_audit *j, size_t *reliable);
 /* The section's text after its heading: what was audited, a table of verdicts with

@@ -13,7 +13,6 @@
 #include <string.h>
 
 #include "audit.h"
-#include "cli_io.h"
 #include "report.h"
 
 static const int audited[RC_REPORT_AUDIT_RESPONSES] = {RC_RESP_SEAT, RC_RESP_RAIL};
@@ -29,7 +28,6 @@ struct rc_report_audit {
   rc_design *frac, *full;
   rc_status status;
   size_t failed_run;
-  double seconds;
   rc_audit audit[RC_REPORT_AUDIT_RESPONSES][RC_REPORT_MAX_SPEEDS];
 };
 
@@ -71,9 +69,7 @@ static rc_status audit_all(rc_report_audit *j)
 static void *audit_thread(void *arg)
 {
   rc_report_audit *j = arg;
-  double start = rc_io_now();
   j->status = audit_all(j);
-  j->seconds = rc_io_now() - start;
   return NULL;
 }
 
@@ -125,11 +121,6 @@ void rc_report_audit_free(rc_report_audit *j)
   rc_design_free(j->frac);
   rc_design_free(j->full);
   free(j);
-}
-
-double rc_report_audit_seconds(const rc_report_audit *j)
-{
-  return j->seconds;
 }
 
 /* The factors significant in the fraction only (which 0) or in the full factorial
