@@ -98,60 +98,113 @@ void rc_cli_breakdown_text(FILE *out, const rc_breakdown *b)
           rc_breakdown_frequency_at(b, 0.5), rc_breakdown_frequency_at(b, 0.9));
 }
 
-static void json_numbers(FILE *out, const double *v, size_t n, int root)
+/* `"key": ` after the separator sep. */
+static void key(rc_buf *b, const char *sep, const char *name)
 {
-  char num[RC_NUM_SIZE];
-  fputc('[', out);
-  for (size_t k = 0; k < n; ++k)
-    fprintf(out, "%s%s", k ? ", " : "", rc_num(num, root ? sqrt(v[k]) : v[k]));
-  fputc(']', out);
+  rc_buf_puts(b, sep);
+  rc_json_key(b, name);
 }
 
-void rc_cli_breakdown_json(FILE *out, const rc_breakdown *b)
+static void json_shares(rc_buf *b, const rc_breakdown *bd, const char *const *names,
+                        const double *ms, size_t n)
 {
-  char n[4][RC_NUM_SIZE], name[64];
-  fprintf(out, "{\"output\": \"%s\", \"weighting\": \"%s\", \"band_hz\": [%s, %s], "
-               "\"mean_square\": %s, \"rms\": %s, \"converged\": %s, \"bands\": [",
-          rc_output_names[b->output], rc_weighting_names[b->weighting], rc_num(n[0], b->f_start),
-          rc_num(n[1], b->f_end), rc_num(n[2], b->total), rc_num(n[3], sqrt(b->total)),
-          b->converged ? "true" : "false");
-  for (size_t k = 0; k < b->bands.n_bands; ++k)
-    fprintf(out, "%s{\"hz\": [%s, %s], \"mean_square\": %s, \"share\": %s}", k ? ", " : "",
-            rc_num(n[0], b->bands.edge[k]), rc_num(n[1], b->bands.edge[k + 1]),
-            rc_num(n[2], b->band[k]), rc_num(n[3], share(b, b->band[k])));
-  fprintf(out, "], \"modes\": [");
-  for (size_t g = 0; g < b->n_modes; ++g) {
-    const rc_mode *m = &b->mode[g];
-    rc_breakdown_group_name(b, g, name, sizeof name);
-    fprintf(out, "%s{\"mode\": %zu, \"name\": \"%s\", \"damped_hz\": %s, \"natural_hz\": %s, "
-                 "\"dominant_dof\": \"%s\", \"share\": %s, \"alone\": %s}",
-            g ? ", " : "", g + 1, name, rc_num(n[0], m->freq_hz), rc_num(n[1], m->natural_hz),
-            rc_dof_names[m->dominant_dof], rc_num(n[2], share(b, b->group[g])),
-            rc_num(n[3], share(b, b->group_own[g])));
+  for (size_t k = 0; k < n; ++k) {
+    key(b, k ? ", " : "", names[k]);
+    rc_json_num(b, share(bd, ms[k]));
   }
-  fprintf(out, "], \"direct_share\": %s, \"unpaired_share\": %s, ",
-          rc_num(n[0], share(b, b->group[RC_BD_DIRECT])),
-          rc_num(n[1], share(b, b->group[RC_BD_UNPAIRED])));
-  fprintf(out, "\"parts\": {\"body\": %s, \"wheels\": %s, \"engine\": %s, \"seat\": %s}, "
-               "\"inputs\": {",
-          rc_num(n[0], share(b, rc_breakdown_dof_modes(b, RC_DOFS_BODY))),
-          rc_num(n[1], share(b, rc_breakdown_dof_modes(b, RC_DOFS_WHEELS))),
-          rc_num(n[2], share(b, rc_breakdown_dof_modes(b, RC_DOFS_ENGINE))),
-          rc_num(n[3], share(b, rc_breakdown_dof_modes(b, RC_DOFS_SEAT))));
+}
+
+static void json_bands(rc_buf *b, const rc_breakdown *bd)
+{
+  rc_buf_puts(b, ", \"bands\": [");
+  for (size_t k = 0; k < bd->bands.n_bands; ++k) {
+    rc_buf_puts(b, k ? ", {" : "{");
+    key(b, "", "hz");
+    rc_json_array(b, &bd->bands.edge[k], 2);
+    rc_json_member_num(b, "mean_square", bd->band[k]);
+    rc_json_member_num(b, "share", share(bd, bd->band[k]));
+    rc_buf_puts(b, "}");
+  }
+  rc_buf_puts(b, "]");
+}
+
+static void json_modes(rc_buf *b, const rc_breakdown *bd)
+{
+  char name[64];
+  rc_buf_puts(b, ", \"modes\": [");
+  for (size_t g = 0; g < bd->n_modes; ++g) {
+    const rc_mode *m = &bd->mode[g];
+    rc_breakdown_group_name(bd, g, name, sizeof name);
+    rc_buf_printf(b, "%s{\"mode\": %zu, ", g ? ", " : "", g + 1);
+    key(b, "", "name");
+    rc_json_str(b, name);
+    rc_json_member_num(b, "damped_hz", m->freq_hz);
+    rc_json_member_num(b, "natural_hz", m->natural_hz);
+    key(b, ", ", "dominant_dof");
+    rc_json_str(b, rc_dof_names[m->dominant_dof]);
+    rc_json_member_num(b, "share", share(bd, bd->group[g]));
+    rc_json_member_num(b, "alone", share(bd, bd->group_own[g]));
+    rc_buf_puts(b, "}");
+  }
+  rc_buf_puts(b, "]");
+  rc_json_member_num(b, "direct_share", share(bd, bd->group[RC_BD_DIRECT]));
+  rc_json_member_num(b, "unpaired_share", share(bd, bd->group[RC_BD_UNPAIRED]));
+}
+
+static void json_parts_inputs(rc_buf *b, const rc_breakdown *bd)
+{
+  static const char *const parts[] = {"body", "wheels", "engine", "seat"};
+  const double part_ms[] = {rc_breakdown_dof_modes(bd, RC_DOFS_BODY),
+                            rc_breakdown_dof_modes(bd, RC_DOFS_WHEELS),
+                            rc_breakdown_dof_modes(bd, RC_DOFS_ENGINE),
+                            rc_breakdown_dof_modes(bd, RC_DOFS_SEAT)};
+  rc_buf_puts(b, ", \"parts\": {");
+  json_shares(b, bd, parts, part_ms, 4);
+  rc_buf_puts(b, "}, \"inputs\": {");
   for (int w = 0; w < RC_NIN; ++w) {
-    char key[32];
-    snprintf(key, sizeof key, "%s", rc_wheel_names[w]);
-    for (char *c = key; *c; ++c)
+    char wheel[32];   /* "front left" -> "front_left" */
+    snprintf(wheel, sizeof wheel, "%s", rc_wheel_names[w]);
+    for (char *c = wheel; *c; ++c)
       if (*c == ' ')
         *c = '_';
-    fprintf(out, "\"%s\": %s, ", key, rc_num(n[0], share(b, b->input[w])));
+    key(b, "", wheel);
+    rc_json_num(b, share(bd, bd->input[w]));
+    rc_buf_puts(b, ", ");
   }
-  fprintf(out, "\"front\": %s, \"rear\": %s, \"left\": %s, \"right\": %s}",
-          rc_num(n[0], share(b, rc_breakdown_front(b))), rc_num(n[1], share(b, rc_breakdown_rear(b))),
-          rc_num(n[2], share(b, rc_breakdown_left(b))), rc_num(n[3], share(b, rc_breakdown_right(b))));
-  fprintf(out, ", \"cumulative\": {\"f_hz\": ");
-  json_numbers(out, b->cum_f, b->n_cum, 0);
-  fprintf(out, ", \"rms\": ");
-  json_numbers(out, b->cum_ms, b->n_cum, 1);
-  fprintf(out, "}}");
+  static const char *const sides[] = {"front", "rear", "left", "right"};
+  const double side_ms[] = {rc_breakdown_front(bd), rc_breakdown_rear(bd),
+                            rc_breakdown_left(bd), rc_breakdown_right(bd)};
+  json_shares(b, bd, sides, side_ms, 4);
+  rc_buf_puts(b, "}");
+}
+
+static void json_cumulative(rc_buf *b, const rc_breakdown *bd)
+{
+  rc_buf_puts(b, ", \"cumulative\": {\"f_hz\": ");
+  rc_json_array(b, bd->cum_f, bd->n_cum);
+  rc_buf_puts(b, ", \"rms\": [");
+  for (size_t k = 0; k < bd->n_cum; ++k) {
+    rc_buf_puts(b, k ? ", " : "");
+    rc_json_num(b, sqrt(bd->cum_ms[k]));
+  }
+  rc_buf_puts(b, "]}");
+}
+
+void rc_cli_breakdown_json(rc_buf *b, const rc_breakdown *bd)
+{
+  rc_buf_puts(b, "{");
+  key(b, "", "output");
+  rc_json_str(b, rc_output_names[bd->output]);
+  key(b, ", ", "weighting");
+  rc_json_str(b, rc_weighting_names[bd->weighting]);
+  key(b, ", ", "band_hz");
+  rc_json_array(b, (const double[]){bd->f_start, bd->f_end}, 2);
+  rc_json_member_num(b, "mean_square", bd->total);
+  rc_json_member_num(b, "rms", sqrt(bd->total));
+  rc_buf_printf(b, ", \"converged\": %s", bd->converged ? "true" : "false");
+  json_bands(b, bd);
+  json_modes(b, bd);
+  json_parts_inputs(b, bd);
+  json_cumulative(b, bd);
+  rc_buf_puts(b, "}");
 }

@@ -5,6 +5,7 @@
 #include <stdio.h>
 
 #include "breakdown.h"
+#include "buf.h"
 
 /* Modes holding less than this share of the mean square (in magnitude) are summed
  * into one line in the text. */
@@ -13,7 +14,7 @@
 /* The text block of one breakdown, indented by two spaces. */
 void rc_cli_breakdown_text(FILE *out, const rc_breakdown *b);
 /* One JSON object (no newline). */
-void rc_cli_breakdown_json(FILE *out, const rc_breakdown *b);
+void rc_cli_breakdown_json(rc_buf *b, const rc_breakdown *bd);
 /* "seat (Wb)" or "z_b (unweighted)". */
 const char *rc_cli_breakdown_what(const rc_breakdown *b, char *buf, size_t size);
 

@@ -33,16 +33,15 @@ static rc_modal *modal_of(const rc_params *p, const char *command)
 
 /* "a little uncomfortable, fairly uncomfortable": the ISO 2631-1 Annex C reactions
  * apply to weighted values only, so none for --weighting none. */
-static void comfort_text(double a, rc_weighting w, const char *sep, const char *quote, char *buf,
-                         size_t size)
+static void comfort_text(double a, rc_weighting w, const char *sep, char *buf, size_t size)
 {
   const unsigned bands = w == RC_WEIGHT_NONE ? 0 : rc_comfort_bands(a);
   size_t n = 0;
   buf[0] = '\0';
   for (int k = 0; k < RC_N_COMFORT; ++k)
     if (bands & (1u << k))
-      n += (size_t)snprintf(buf + n, n < size ? size - n : 0, "%s%s%s%s", n ? sep : "", quote,
-                            rc_comfort_names[k], quote);
+      n += (size_t)snprintf(buf + n, n < size ? size - n : 0, "%s%s", n ? sep : "",
+                            rc_comfort_names[k]);
 }
 
 /* ISO 2631-1 8.2 and Annex C: the comfort reactions are for the overall vibration
@@ -159,8 +158,8 @@ static void print_text(const rc_cli_model *m, const rc_conditions *c, const rc_r
 {
   char seat[160], rail[160];
   const rc_weighting w = c->weighting;
-  comfort_text(r->seat_rms, w, ", ", "", seat, sizeof seat);
-  comfort_text(r->rail_rms, w, ", ", "", rail, sizeof rail);
+  comfort_text(r->seat_rms, w, ", ", seat, sizeof seat);
+  comfort_text(r->rail_rms, w, ", ", rail, sizeof rail);
   char road[32], coh[RC_NUM_SIZE + 16];
   const char in_class = rc_road_class_range(c->gd0);
   if (!strcmp(m->road, "custom") && in_class)
@@ -207,23 +206,22 @@ static void print_csv_header(void)
   printf(",cushion_3sigma,exceeded\n");
 }
 
-static void exceeded_names(unsigned bits, const char *sep, const char *quote, char *buf,
-                           size_t size)
+static void exceeded_names(unsigned bits, const char *sep, char *buf, size_t size)
 {
   size_t n = 0;
   buf[0] = '\0';
   for (size_t k = 0; k < RC_N_LIMITS; ++k)
     if (bits & (1u << k))
-      n += (size_t)snprintf(buf + n, n < size ? size - n : 0, "%s%s%s%s", n ? sep : "", quote,
-                            rc_limit_table[k].name, quote);
+      n += (size_t)snprintf(buf + n, n < size ? size - n : 0, "%s%s", n ? sep : "",
+                            rc_limit_table[k].name);
 }
 
 static void print_csv(const rc_cli_model *m, const rc_conditions *c, const rc_result *r,
                       const rc_static *st)
 {
   char seat[160], rail[160], n[9][RC_NUM_SIZE];
-  comfort_text(r->seat_rms, c->weighting, ";", "", seat, sizeof seat);
-  comfort_text(r->rail_rms, c->weighting, ";", "", rail, sizeof rail);
+  comfort_text(r->seat_rms, c->weighting, ";", seat, sizeof seat);
+  comfort_text(r->rail_rms, c->weighting, ";", rail, sizeof rail);
   printf("%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s", rc_num(n[0], c->speed_kmh), m->road,
          rc_num(n[1], c->gd0), rc_num(n[2], c->waviness), rc_weighting_names[c->weighting],
          rc_num(n[3], c->f1), rc_num(n[4], c->f2), rc_num(n[5], r->seat_rms),
@@ -243,67 +241,124 @@ static void print_csv(const rc_cli_model *m, const rc_conditions *c, const rc_re
   for (int w = 0; w < RC_NIN; ++w)
     printf(",%s", rc_num(n[7], t.travel3[w]));
   char ex[256];
-  exceeded_names(t.exceeded, ";", "", ex, sizeof ex);
+  exceeded_names(t.exceeded, ";", ex, sizeof ex);
   printf(",%s,%s\n", rc_num(n[7], t.cushion3), ex);
 }
 
-static void json_array(const double *v, size_t n)
+/* The comfort reactions of a weighted r.m.s., as JSON names (none unweighted). */
+static void json_comfort(rc_buf *b, double a, rc_weighting w)
 {
-  char num[RC_NUM_SIZE];
-  putchar('[');
-  for (size_t k = 0; k < n; ++k)
-    printf("%s%s", k ? ", " : "", rc_num(num, v[k]));
-  putchar(']');
+  rc_json_names(b, w == RC_WEIGHT_NONE ? 0 : rc_comfort_bands(a), rc_comfort_names,
+                RC_N_COMFORT);
 }
 
-static void print_json(const rc_cli_model *m, const rc_conditions *c, const rc_result *r,
-                       const rc_static *st)
+static void json_conditions(rc_buf *b, const rc_cli_model *m, const rc_conditions *c)
 {
-  char seat[200], rail[200], n[9][RC_NUM_SIZE];
-  comfort_text(r->seat_rms, c->weighting, ", ", "\"", seat, sizeof seat);
-  comfort_text(r->rail_rms, c->weighting, ", ", "\"", rail, sizeof rail);
-  printf("{\"speed_kmh\": %s, \"road\": \"%s\", \"gd0_m3\": %s, \"waviness\": %s, "
-         "\"weighting\": \"%s\", \"band_hz\": [%s, %s], \"seat_rms\": %s, "
-         "\"rail_rms\": %s, \"comfort\": {\"seat\": [%s], \"rail\": [%s]}, "
-         "\"comfort_basis\": {\"standard\": \"ISO 2631-1 Annex C\", \"weighting\": \"%s\", "
-         "\"axis\": \"vertical only; Annex C is for the overall vibration total value\", "
-         "\"seat\": \"seat surface z_d\", \"rail\": \"guidance only\"}, \"unweighted\": {",
-         rc_num(n[0], c->speed_kmh), m->road, rc_num(n[1], c->gd0), rc_num(n[2], c->waviness),
-         rc_weighting_names[c->weighting], rc_num(n[3], c->f1), rc_num(n[4], c->f2),
-         rc_num(n[5], r->seat_rms), rc_num(n[6], r->rail_rms), seat, rail,
-         rc_weighting_names[c->weighting]);
-  for (int o = 0; o < RC_N_OUTPUTS; ++o)
-    printf("%s\"%s\": %s", o ? ", " : "", rc_output_names[o], rc_num(n[7], r->unweighted[o]));
-  printf("}, \"coherence\": ");
+  rc_buf_puts(b, "{");
+  rc_json_key(b, "speed_kmh");
+  rc_json_num(b, c->speed_kmh);
+  rc_buf_puts(b, ", ");
+  rc_json_key(b, "road");
+  rc_json_str(b, m->road);
+  rc_json_member_num(b, "gd0_m3", c->gd0);
+  rc_json_member_num(b, "waviness", c->waviness);
+  rc_buf_puts(b, ", ");
+  rc_json_key(b, "weighting");
+  rc_json_str(b, rc_weighting_names[c->weighting]);
+  rc_buf_puts(b, ", ");
+  rc_json_key(b, "band_hz");
+  rc_json_array(b, (const double[]){c->f1, c->f2}, 2);
+}
+
+/* Which weighting and point the comfort reactions are read on (ISO 2631-1 Annex C). */
+static void json_comfort_basis(rc_buf *b, const rc_conditions *c, const rc_result *r)
+{
+  rc_json_member_num(b, "seat_rms", r->seat_rms);
+  rc_json_member_num(b, "rail_rms", r->rail_rms);
+  rc_buf_puts(b, ", \"comfort\": {\"seat\": ");
+  json_comfort(b, r->seat_rms, c->weighting);
+  rc_buf_puts(b, ", \"rail\": ");
+  json_comfort(b, r->rail_rms, c->weighting);
+  rc_buf_puts(b, "}, \"comfort_basis\": {\"standard\": \"ISO 2631-1 Annex C\", ");
+  rc_json_key(b, "weighting");
+  rc_json_str(b, rc_weighting_names[c->weighting]);
+  rc_buf_puts(b, ", \"axis\": \"vertical only; Annex C is for the overall vibration total "
+                 "value\", \"seat\": \"seat surface z_d\", \"rail\": \"guidance only\"}");
+}
+
+static void json_unweighted(rc_buf *b, const rc_conditions *c, const rc_result *r)
+{
+  rc_buf_puts(b, ", \"unweighted\": {");
+  for (int o = 0; o < RC_N_OUTPUTS; ++o) {
+    rc_buf_puts(b, o ? ", " : "");
+    rc_json_key(b, rc_output_names[o]);
+    rc_json_num(b, r->unweighted[o]);
+  }
+  rc_buf_puts(b, "}, \"coherence\": ");
   if (c->coherence_model == RC_COHERENCE_CONSTANT)
-    printf("%s", rc_num(n[8], c->coherence));
+    rc_json_num(b, c->coherence);
   else
-    printf("\"paper\"");
+    rc_json_str(b, "paper");
+}
+
+static void json_static(rc_buf *b, const rc_static *st)
+{
+  rc_buf_puts(b, ", \"static\": {");
+  rc_json_key(b, "weight_n");
+  rc_json_num(b, st->weight);
+  const struct { const char *key; const double *v; size_t n; } arrays[] = {
+      {"wheel_load_n", st->wheel_load, RC_NIN}, {"tyre_defl_m", st->tyre_defl, RC_NIN},
+      {"susp_defl_m", st->susp_defl, RC_NIN},   {"mount_defl_m", st->mount_defl, 3}};
+  for (size_t k = 0; k < sizeof arrays / sizeof arrays[0]; ++k) {
+    rc_buf_puts(b, ", ");
+    rc_json_key(b, arrays[k].key);
+    rc_json_array(b, arrays[k].v, arrays[k].n);
+  }
+  rc_json_member_num(b, "seat_sag_m", st->seat_sag);
+  rc_json_member_num(b, "front_share", st->front_share);
+  rc_json_member_num(b, "left_share", st->left_share);
+  rc_buf_puts(b, "}");
+}
+
+/* The 3-sigma values, lift-off probabilities and limits (issue: the triangle). */
+static void json_triangle(rc_buf *b, const rc_cli_model *m, const rc_result *r,
+                          const rc_static *st)
+{
   rc_triangle t;
   rc_triangle_of(r, st, &m->limits, &t);
-  printf(", \"static\": {\"weight_n\": %s, \"wheel_load_n\": ", rc_num(n[0], st->weight));
-  json_array(st->wheel_load, RC_NIN);
-  printf(", \"tyre_defl_m\": ");
-  json_array(st->tyre_defl, RC_NIN);
-  printf(", \"susp_defl_m\": ");
-  json_array(st->susp_defl, RC_NIN);
-  printf(", \"mount_defl_m\": ");
-  json_array(st->mount_defl, 3);
-  printf(", \"seat_sag_m\": %s, \"front_share\": %s, \"left_share\": %s}",
-         rc_num(n[0], st->seat_sag), rc_num(n[1], st->front_share), rc_num(n[2], st->left_share));
-  printf(", \"three_sigma\": {\"travel_m\": ");
-  json_array(t.travel3, RC_NIN);
-  printf(", \"tyre_load_ratio\": ");
-  json_array(t.tyre_ratio3, RC_NIN);
-  printf(", \"cushion_m\": %s}, \"liftoff\": ", rc_num(n[0], t.cushion3));
-  json_array(t.liftoff, RC_NIN);
-  printf(", \"limits\": {");
+  rc_buf_puts(b, ", \"three_sigma\": {\"travel_m\": ");
+  rc_json_array(b, t.travel3, RC_NIN);
+  rc_buf_puts(b, ", \"tyre_load_ratio\": ");
+  rc_json_array(b, t.tyre_ratio3, RC_NIN);
+  rc_json_member_num(b, "cushion_m", t.cushion3);
+  rc_buf_puts(b, "}, \"liftoff\": ");
+  rc_json_array(b, t.liftoff, RC_NIN);
+  rc_buf_puts(b, ", \"limits\": {");
+  for (size_t k = 0; k < RC_N_LIMITS; ++k) {
+    rc_buf_puts(b, k ? ", " : "");
+    rc_json_key(b, rc_limit_table[k].name);
+    rc_json_num(b, *rc_limits_at((rc_limits *)&m->limits, k));
+  }
+  rc_buf_puts(b, "}, \"exceeded\": [");
+  const char *sep = "";
   for (size_t k = 0; k < RC_N_LIMITS; ++k)
-    printf("%s\"%s\": %s", k ? ", " : "", rc_limit_table[k].name,
-           rc_num(n[0], *rc_limits_at((rc_limits *)&m->limits, k)));
-  char ex[512];
-  exceeded_names(t.exceeded, ", ", "\"", ex, sizeof ex);
-  printf("}, \"exceeded\": [%s]", ex);   /* the caller closes the object */
+    if (t.exceeded & (1u << k)) {
+      rc_buf_puts(b, sep);
+      rc_json_str(b, rc_limit_table[k].name);
+      sep = ", ";
+    }
+  rc_buf_puts(b, "]");
+}
+
+/* One speed's object, left open: the caller may add the breakdown, then closes it. */
+static void json_eval(rc_buf *b, const rc_cli_model *m, const rc_conditions *c,
+                      const rc_result *r, const rc_static *st)
+{
+  json_conditions(b, m, c);
+  json_comfort_basis(b, c, r);
+  json_unweighted(b, c, r);
+  json_static(b, st);
+  json_triangle(b, m, r, st);
 }
 
 static const char eval_usage[] =
@@ -470,8 +525,10 @@ int rc_cmd_eval(int argc, char **argv)
                "estimated relative error %.2g", m.speeds[k], results[k].error_estimate);
   if (fmt == RC_FMT_CSV)
     print_csv_header();
+  rc_buf json;   /* JSON is written whole, or not at all */
+  rc_buf_init(&json);
   if (fmt == RC_FMT_JSON && m.n_speeds > 1)
-    putchar('[');
+    rc_buf_puts(&json, "[");
   for (size_t k = 0; k < m.n_speeds; ++k) {
     rc_conditions c = m.cond;
     c.speed_kmh = m.speeds[k];
@@ -483,18 +540,17 @@ int rc_cmd_eval(int argc, char **argv)
     } else if (fmt == RC_FMT_CSV) {
       print_csv(&m, &c, &results[k], &st);
     } else {
-      if (k)
-        printf(", ");
-      print_json(&m, &c, &results[k], &st);
+      rc_buf_puts(&json, k ? ", " : "");
+      json_eval(&json, &m, &c, &results[k], &st);
       if (b) {
-        printf(", \"breakdown\": [");
+        rc_buf_puts(&json, ", \"breakdown\": [");
         for (size_t j = 0; j < bo.n_outputs; ++j) {
-          printf(j ? ", " : "");
-          rc_cli_breakdown_json(stdout, &b[j]);
+          rc_buf_puts(&json, j ? ", " : "");
+          rc_cli_breakdown_json(&json, &b[j]);
         }
-        putchar(']');
+        rc_buf_puts(&json, "]");
       }
-      putchar('}');
+      rc_buf_puts(&json, "}");
     }
   }
   if (fmt == RC_FMT_TEXT)
@@ -502,8 +558,16 @@ int rc_cmd_eval(int argc, char **argv)
   if (fmt == RC_FMT_TEXT && bd)
     print_claims(&m, &bo, bd);
   free(bd);
-  if (fmt == RC_FMT_JSON)
-    printf(m.n_speeds > 1 ? "]\n" : "\n");
+  if (fmt == RC_FMT_JSON) {
+    rc_buf_puts(&json, m.n_speeds > 1 ? "]\n" : "\n");
+    if (json.failed) {
+      rc_buf_free(&json);
+      rc_error("eval: %s", rc_strerror(RC_ERR_NOMEM));
+      return RC_EXIT_FAILURE;
+    }
+    fputs(json.data, stdout);
+  }
+  rc_buf_free(&json);
   return ferror(stdout) ? RC_EXIT_FAILURE : RC_EXIT_OK;
 }
 

@@ -479,6 +479,35 @@ void rc_json_member_num(rc_buf *b, const char *key, double x)
   rc_json_num(b, x);
 }
 
+void rc_json_key(rc_buf *b, const char *key)
+{
+  rc_json_str(b, key);
+  rc_buf_puts(b, ": ");
+}
+
+void rc_json_array(rc_buf *b, const double *v, size_t n)
+{
+  rc_buf_puts(b, "[");
+  for (size_t k = 0; k < n; ++k) {
+    rc_buf_puts(b, k ? ", " : "");
+    rc_json_num(b, v[k]);
+  }
+  rc_buf_puts(b, "]");
+}
+
+void rc_json_names(rc_buf *b, unsigned bits, const char *const *names, size_t n)
+{
+  const char *sep = "";
+  rc_buf_puts(b, "[");
+  for (size_t k = 0; k < n; ++k)
+    if (bits & (1u << k)) {
+      rc_buf_puts(b, sep);
+      rc_json_str(b, names[k]);
+      sep = ", ";
+    }
+  rc_buf_puts(b, "]");
+}
+
 /* -------------------------------------------------------------- --shard K/N */
 
 /* A whole number of at most 9 digits in [p, end), nothing else. */

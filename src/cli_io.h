@@ -124,6 +124,12 @@ void rc_json_str(rc_buf *b, const char *s);
 void rc_json_num(rc_buf *b, double x);
 /* `, "key": number` (rc_json_num), the next member of an object. */
 void rc_json_member_num(rc_buf *b, const char *key, double x);
+/* `"key": `, a member's name: the caller writes the separator before it. */
+void rc_json_key(rc_buf *b, const char *key);
+/* `[x, y, ...]` of n numbers (rc_json_num). */
+void rc_json_array(rc_buf *b, const double *v, size_t n);
+/* `["a", "b"]`: the names whose bit is set in bits (bit k: names[k]). */
+void rc_json_names(rc_buf *b, unsigned bits, const char *const *names, size_t n);
 
 /* ------------------------------------------------------------ --output lists */
 
