@@ -47,11 +47,16 @@ dist_vehicles_DATA = share/vehicles/suv.params
 dist_man_MANS = man/ridecomfort.1 man/ridecomfort-params.5
 
 # Regenerate the parameter man page from the table (a test checks it is current).
-noinst_PROGRAMS = src/gen-params-man
+# The name lists of ridecomfort(1) are filled from the tables the same way.
+noinst_PROGRAMS = src/gen-params-man src/gen-man-lists
 src_gen_params_man_SOURCES = src/gen_params_man.c
 src_gen_params_man_LDADD = $(RC_LIBS)
-man: src/gen-params-man$(EXEEXT)
+src_gen_man_lists_SOURCES = src/gen_man_lists.c
+src_gen_man_lists_LDADD = $(RC_LIBS)
+man: src/gen-params-man$(EXEEXT) src/gen-man-lists$(EXEEXT)
 	src/gen-params-man$(EXEEXT) > $(srcdir)/man/ridecomfort-params.5
+	src/gen-man-lists$(EXEEXT) < $(srcdir)/man/ridecomfort.1 > $(srcdir)/man/ridecomfort.1.tmp && \
+	  mv $(srcdir)/man/ridecomfort.1.tmp $(srcdir)/man/ridecomfort.1
 .PHONY: man
 
 # ------------------------------------------------------------------ tests
@@ -61,8 +66,9 @@ SH_LOG_DRIVER = $(LOG_DRIVER)
 AM_TESTS_ENVIRONMENT = \
 	RC_BIN='$(abs_top_builddir)/src/ridecomfort$(EXEEXT)'; \
 	RC_GEN_MAN='$(abs_top_builddir)/src/gen-params-man$(EXEEXT)'; \
+	RC_GEN_LISTS='$(abs_top_builddir)/src/gen-man-lists$(EXEEXT)'; \
 	RC_SRCDIR='$(abs_top_srcdir)'; \
-	export RC_BIN RC_GEN_MAN RC_SRCDIR;
+	export RC_BIN RC_GEN_MAN RC_GEN_LISTS RC_SRCDIR;
 
 TAP_C_TESTS = \
 	tests/test-param \

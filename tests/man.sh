@@ -7,6 +7,13 @@ for page in "$RC_SRCDIR"/man/*.[0-9]; do
 done
 "$RC_GEN_MAN" | cmp -s - "$RC_SRCDIR/man/ridecomfort-params.5"
 ok $? "ridecomfort-params.5 is generated from the table (run 'make man')"
+# the name lists of ridecomfort(1) (outputs, responses, comfort reactions) are the tables'
+"$RC_GEN_LISTS" < "$RC_SRCDIR/man/ridecomfort.1" | cmp -s - "$RC_SRCDIR/man/ridecomfort.1"
+ok $? "ridecomfort.1's generated lists are current (run 'make man')"
+for block in outputs responses comfort; do
+  grep -q "^\.\\\\\" {{{ generated: $block\$" "$RC_SRCDIR/man/ridecomfort.1"
+  ok $? "ridecomfort.1 has the generated $block list"
+done
 missing="" n_params=0
 for p in $("$RC_BIN" params | awk '{print $1}'); do
   n_params=$((n_params + 1))
