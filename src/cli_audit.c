@@ -72,36 +72,9 @@ static int take_option(void *ctx, int argc, char **argv, int *i)
     return r;
   if ((v = rc_cli_value("-o", argc, argv, i, &bad)))
     return o->out = v, 1;
-  if (!bad && (v = rc_cli_value("--threads", argc, argv, i, &bad))) {
-    double t;
-    if (rc_cli_number("--threads", v, &t))
-      return -1;
-    if (!(t >= 1 && t <= 1024 && t == floor(t))) {
-      rc_error("--threads: '%s' must be a whole number from 1 to 1024", v);
-      return -1;
-    }
-    o->threads = (int)t;
-    return 1;
-  }
+  if (!bad && (v = rc_cli_value("--threads", argc, argv, i, &bad)))
+    return rc_io_threads(v, &o->threads) ? -1 : 1;
   return bad ? -1 : 0;
-}
-
-/* -------------------------------------------------------------- progress */
-
-typedef struct {
-  double start, last;
-  int shown, tty;
-} progress_state;
-
-static void show_progress(void *ctx, size_t done, size_t total)
-{
-  progress_state *p = ctx;
-  double t = rc_io_now(), el = t - p->start;
-  if (!p->tty || el < 1 || (t - p->last < 0.2 && done < total))
-    return;
-  p->last = t;
-  fprintf(stderr, "\rridecomfort doe audit: full factorial, %zu/%zu runs   ", done, total);
-  p->shown = 1;
 }
 
 /* ---------------------------------------------------------------- output */
@@ -374,13 +347,13 @@ int rc_cmd_doe_audit(int argc, char **argv)
   s.range = m.range;
   s.cond = m.cond;
   s.threads = o.threads;
-  progress_state ps = {.start = rc_io_now(), .tty = isatty(STDERR_FILENO)};
-  s.progress = show_progress;
+  rc_io_progress ps;
+  rc_io_progress_begin(&ps, "ridecomfort doe audit", "full-factorial runs");
+  s.progress = rc_io_progress_fn;
   s.progress_ctx = &ps;
   size_t bad_row = 0;
   rc_status st = rc_study_run(full, &s, resp, &bad_row);
-  if (ps.shown)
-    fputc('\n', stderr);
+  rc_io_progress_end(&ps);
   if (st != RC_OK) {
     rc_error("doe audit: full factorial run %zu: %s", bad_row + 1, rc_strerror(st));
     goto done;

@@ -109,28 +109,6 @@ static void csv_responses(rc_buf *b, const rc_design *d, const double *resp, con
   }
 }
 
-/* ------------------------------------------------------------- progress */
-
-typedef struct {
-  double start, last;
-  int shown, tty;
-} progress_state;
-
-/* Runs done / total, rate and time left on stderr, once the study has taken a
- * second, at most five times a second. */
-static void show_progress(void *ctx, size_t done, size_t total)
-{
-  progress_state *p = ctx;
-  double t = rc_io_now(), el = t - p->start;
-  if (!p->tty || el < 1 || (t - p->last < 0.2 && done < total))
-    return;
-  p->last = t;
-  double rate = done / el;
-  fprintf(stderr, "\rridecomfort doe: %zu/%zu runs, %.0f runs/s, %.0f s left   ", done, total,
-          rate, rate > 0 ? (total - done) / rate : 0);
-  p->shown = 1;
-}
-
 /* ------------------------------------------------------------------ doe */
 
 static const char doe_usage[] =
@@ -217,17 +195,8 @@ static int doe_option(doe_opts *o, rc_cli_model *m, int argc, char **argv, int *
     return o->out_dir = v, 1;
   if (!bad && (v = rc_cli_value("--shard", argc, argv, i, &bad)))
     return rc_io_shard(v, &o->shard, &o->n_shards) ? -1 : 1;
-  if (!bad && (v = rc_cli_value("--threads", argc, argv, i, &bad))) {
-    double t;
-    if (rc_cli_number("--threads", v, &t))
-      return -1;
-    if (!(t >= 1 && t <= 1024 && t == floor(t))) {
-      rc_error("--threads: '%s' must be a whole number from 1 to 1024", v);
-      return -1;
-    }
-    o->threads = (int)t;
-    return 1;
-  }
+  if (!bad && (v = rc_cli_value("--threads", argc, argv, i, &bad)))
+    return rc_io_threads(v, &o->threads) ? -1 : 1;
   return bad ? -1 : 0;
 }
 
@@ -349,15 +318,15 @@ static int doe_run(const doe_opts *o, const rc_cli_model *m, const rc_design *d,
   s.shard = o->shard;
   s.n_shards = o->n_shards;
   s.threads = o->threads;
-  progress_state ps = {.start = rc_io_now(), .tty = isatty(STDERR_FILENO)};
-  s.progress = show_progress;
+  rc_io_progress ps;
+  rc_io_progress_begin(&ps, "ridecomfort doe", "runs");
+  s.progress = rc_io_progress_fn;
   s.progress_ctx = &ps;
   size_t bad_row = 0;
   *t_run = rc_io_now();
   rc_status st = rc_study_run(d, &s, *resp, &bad_row);
   *t_run = rc_io_now() - *t_run;
-  if (ps.shown)
-    fputc('\n', stderr);
+  rc_io_progress_end(&ps);
   if (st == RC_ERR_RANGE || st == RC_ERR_UNKNOWN)
     rc_error("doe: %s", rc_strerror(st));
   else if (st != RC_OK)

@@ -422,6 +422,45 @@ double rc_io_now(void)
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
+void rc_io_progress_begin(rc_io_progress *p, const char *what, const char *unit)
+{
+  *p = (rc_io_progress){.what = what, .unit = unit, .start = rc_io_now(),
+                        .tty = isatty(STDERR_FILENO)};
+}
+
+void rc_io_progress_fn(void *ctx, size_t done, size_t total)
+{
+  rc_io_progress *p = ctx;
+  const double t = rc_io_now(), elapsed = t - p->start;
+  if (!p->tty || elapsed < 1 || (t - p->last < 0.2 && done < total))
+    return;
+  p->last = t;
+  const double rate = done / elapsed;
+  fprintf(stderr, "\r%s: %zu/%zu %s, %.0f s left   ", p->what, done, total, p->unit,
+          rate > 0 ? (total - done) / rate : 0);
+  p->shown = 1;
+}
+
+void rc_io_progress_end(rc_io_progress *p)
+{
+  if (p->shown)
+    fputc('\n', stderr);
+  p->shown = 0;
+}
+
+int rc_io_threads(const char *text, int *threads)
+{
+  char *end;
+  errno = 0;
+  const long n = strtol(text, &end, 10);
+  if (!(*text >= '0' && *text <= '9') || *end || errno || n < 1 || n > 1024) {
+    rc_error("--threads: '%s' must be a whole number from 1 to 1024", text);
+    return -1;
+  }
+  *threads = (int)n;
+  return 0;
+}
+
 /* ------------------------------------------------------------ exact numbers */
 
 const char *rc_num(char *buf, double v)

@@ -102,6 +102,27 @@ int rc_io_mkdir_p(const char *dir, unsigned mode);
 /* Monotonic seconds, for timings and progress. */
 double rc_io_now(void);
 
+/* ---------------------------------------------------------------- progress */
+
+/* The progress line of a long study on stderr: only on a terminal, once the work
+ * has taken a second, at most five times a second, and always at the end
+ * ("ridecomfort doe: 1200/8192 runs, 3 s left"). The one progress line of doe, doe
+ * audit, sensitivity and sweep: pass rc_io_progress_fn and the state as the core's
+ * progress callback and context. */
+typedef struct {
+  const char *what;   /* "ridecomfort doe" */
+  const char *unit;   /* "runs" */
+  double start, last;
+  int shown, tty;
+} rc_io_progress;
+void rc_io_progress_begin(rc_io_progress *p, const char *what, const char *unit);
+void rc_io_progress_fn(void *ctx, size_t done, size_t total);
+/* Ends the line, if one was shown. */
+void rc_io_progress_end(rc_io_progress *p);
+
+/* --threads N: a whole number from 1 to 1024; -1 with one line on stderr. */
+int rc_io_threads(const char *text, int *threads);
+
 /* ------------------------------------------------------------ exact numbers */
 
 /* The shortest %g text that reads back to exactly v (at most 17 digits): 64e-06, not

@@ -175,33 +175,9 @@ static int take_option(void *ctx, int argc, char **argv, int *i)
     return o->out = v, 1;
   if (!bad && (v = rc_cli_value("--shard", argc, argv, i, &bad)))
     return rc_io_shard(v, &o->shard, &o->n_shards) ? -1 : 1;
-  if (!bad && (v = rc_cli_value("--threads", argc, argv, i, &bad))) {
-    if (parse_count("--threads", v, 1, 1024, &x))
-      return -1;
-    o->threads = (int)x;
-    return 1;
-  }
+  if (!bad && (v = rc_cli_value("--threads", argc, argv, i, &bad)))
+    return rc_io_threads(v, &o->threads) ? -1 : 1;
   return bad ? -1 : 0;
-}
-
-/* -------------------------------------------------------------- progress */
-
-typedef struct {
-  double start, last;
-  int shown, tty;
-} progress_state;
-
-static void show_progress(void *ctx, size_t done, size_t total)
-{
-  progress_state *p = ctx;
-  double t = rc_io_now(), el = t - p->start;
-  if (!p->tty || el < 1 || (t - p->last < 0.2 && done < total))
-    return;
-  p->last = t;
-  double rate = done / el;
-  fprintf(stderr, "\rridecomfort sensitivity: %zu/%zu samples, %.0f s left   ", done, total,
-          rate > 0 ? (total - done) / rate : 0);
-  p->shown = 1;
 }
 
 /* A shard: its points' outputs, exactly (rc_num reads back to the same double), then
@@ -309,13 +285,13 @@ int rc_cmd_sensitivity(int argc, char **argv)
   ro.shard = o.shard;
   ro.n_shards = o.n_shards;
   ro.threads = o.threads;
-  progress_state ps = {.start = rc_io_now(), .tty = isatty(STDERR_FILENO)};
-  ro.progress = show_progress;
+  rc_io_progress ps;
+  rc_io_progress_begin(&ps, "ridecomfort sensitivity", "samples");
+  ro.progress = rc_io_progress_fn;
   ro.progress_ctx = &ps;
   size_t bad = 0;
   st = rc_sens_evaluate(&model, u, s->n, g, &ro, y, &bad);
-  if (ps.shown)
-    fputc('\n', stderr);
+  rc_io_progress_end(&ps);
   if (st != RC_OK) {
     rc_error("sensitivity: evaluation %zu: %s", bad, rc_strerror(st));
     goto done;

@@ -37,17 +37,8 @@ static int sweep_option(void *ctx, int argc, char **argv, int *i)
   }
   if (!bad && (v = rc_cli_value("--shard", argc, argv, i, &bad)))
     return rc_io_shard(v, &o->shard, &o->n_shards) ? -1 : 1;
-  if (!bad && (v = rc_cli_value("--threads", argc, argv, i, &bad))) {
-    double t;
-    if (rc_cli_number("--threads", v, &t))
-      return -1;
-    if (!(t >= 1 && t <= 256 && t == floor(t))) {
-      rc_error("--threads: '%s' must be a whole number from 1 to 256", v);
-      return -1;
-    }
-    o->threads = (int)t;
-    return 1;
-  }
+  if (!bad && (v = rc_cli_value("--threads", argc, argv, i, &bad)))
+    return rc_io_threads(v, &o->threads) ? -1 : 1;
   return bad ? -1 : 0;
 }
 
@@ -79,15 +70,6 @@ static void response_help(void)
     printf("%s%s", k ? " " : "", rc_quantity_name(k));
   fputs("\n  (seat and rail weighted as --weighting says; the others unweighted r.m.s.)\n\n",
         stdout);
-}
-
-static void progress(void *ctx, size_t done, size_t total)
-{
-  (void)ctx;
-  if (done == total || done % 256 == 0)
-    fprintf(stderr, "\rsweep: %zu of %zu points", done, total);
-  if (done == total)
-    fputc('\n', stderr);
 }
 
 /* FNV-1a of the vehicle, so merge refuses slices of different vehicles. */
@@ -207,10 +189,13 @@ int rc_cmd_sweep(int argc, char **argv)
     rc_error("sweep: out of memory");
     rc = RC_EXIT_FAILURE;
   }
-  if (rc == RC_EXIT_OK && isatty(STDERR_FILENO))
-    sw.progress = progress;
+  rc_io_progress ps;
+  rc_io_progress_begin(&ps, "ridecomfort sweep", "points");
+  sw.progress = rc_io_progress_fn;
+  sw.progress_ctx = &ps;
   size_t failed = 0;
   rc_status s = rc == RC_EXIT_OK ? rc_sweep_run(&sw, out, &failed) : RC_OK;
+  rc_io_progress_end(&ps);
   if (s != RC_OK) {
     rc_error("sweep: point %zu: %s", failed + 1, rc_strerror(s));
     rc = RC_EXIT_FAILURE;
