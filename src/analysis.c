@@ -420,26 +420,8 @@ int rc_doe_fit_find(const rc_doe_fit *fit, uint64_t term)
 
 /* ---------------------------------------------------------------- summary */
 
-/* Appends to a buffer, counting what it would need. */
-typedef struct {
-  char *buf;
-  size_t size, len;
-} sink;
-
-static void put(sink *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void put(sink *s, const char *fmt, ...)
-{
-  va_list ap;
-  va_start(ap, fmt);
-  size_t off = s->len < s->size ? s->len : s->size;
-  int n = vsnprintf(s->buf ? s->buf + off : NULL, s->buf ? s->size - off : 0, fmt, ap);
-  va_end(ap);
-  if (n > 0)
-    s->len += (size_t)n;
-}
-
 /* Two significant digits without exponents: 0.042, 1.5, 23, 140. */
-static void put_num(sink *s, double x, int plus)
+static void put_num(rc_sink *s, double x, int plus)
 {
   double a = fabs(x);
   int decimals = a > 0 && isfinite(a) ? 1 - (int)floor(log10(a)) : 1;
@@ -447,14 +429,7 @@ static void put_num(sink *s, double x, int plus)
     decimals = 0;
   if (decimals > 12)
     decimals = 12;
-  put(s, plus ? "%+.*f" : "%.*f", decimals, x);
-}
-
-static void put_term(sink *s, const rc_design *d, uint64_t term)
-{
-  char name[RC_DOE_MAX_COLS * RC_DOE_NAME_MAX];
-  rc_design_term_name(d, term, name, sizeof name);
-  put(s, "%s", name);
+  rc_sink_printf(s, plus ? "%+.*f" : "%.*f", decimals, x);
 }
 
 /* The estimable term after `prev` (SIZE_MAX: the first) in the order of decreasing
@@ -488,39 +463,38 @@ size_t rc_doe_summary_brief(const rc_doe_fit *fit, const rc_design *d, const cha
                             double speed_kmh, double range, const char *unit, size_t max_listed,
                             char *buf, size_t size)
 {
-  sink s = {buf, size, 0};
-  if (buf && size)
-    buf[0] = '\0';
-  put(&s, "%s", response);
+  rc_sink s;
+  rc_sink_init(&s, buf, size);
+  rc_sink_printf(&s, "%s", response);
   if (speed_kmh > 0)
-    put(&s, " @ %g km/h", speed_kmh);
+    rc_sink_printf(&s, " @ %g km/h", speed_kmh);
   size_t n_sig = 0;
   for (size_t t = 0; t < fit->n_terms; ++t)
     n_sig += fit->terms[t].estimable && fit->terms[t].significant;
-  put(&s, ": %s (alpha %g, ", n_sig ? "significant" : "nothing significant", fit->alpha);
+  rc_sink_printf(&s, ": %s (alpha %g, ", n_sig ? "significant" : "nothing significant", fit->alpha);
   if (fit->method == RC_DOE_LENTH) {
-    put(&s, "Lenth PSE ");
+    rc_sink_printf(&s, "Lenth PSE ");
     put_num(&s, fit->pse, 0);
-    put(&s, ", t crit %.2f)", fit->t_crit);
+    rc_sink_printf(&s, ", t crit %.2f)", fit->t_crit);
   } else {
-    put(&s, "t crit %.2f)", fit->t_crit);
+    rc_sink_printf(&s, "t crit %.2f)", fit->t_crit);
   }
   size_t first = next_by_t(fit, SIZE_MAX);
   size_t listed = n_sig ? n_sig : first != SIZE_MAX;
-  put(&s, n_sig ? ": " : "; the largest is ");
+  rc_sink_printf(&s, n_sig ? ": " : "; the largest is ");
   size_t k = first;
   for (size_t i = 0; i < listed; ++i, k = next_by_t(fit, k)) {
     const rc_doe_term *t = &fit->terms[k];
     if (i == max_listed) {
-      put(&s, " and %zu more", listed - i);
+      rc_sink_printf(&s, " and %zu more", listed - i);
       break;
     }
     if (i)
-      put(&s, ", ");
-    put_term(&s, d, t->term);
-    put(&s, " ");
+      rc_sink_printf(&s, ", ");
+    rc_design_term_put(&s, d, t->term);
+    rc_sink_printf(&s, " ");
     put_num(&s, t->effect, 1);
-    put(&s, " (t %.1f)", t->t);
+    rc_sink_printf(&s, " (t %.1f)", t->t);
   }
   /* What the strongest significant main effect means: its coefficient is the
    * change from nominal to the + level. */
@@ -529,16 +503,16 @@ size_t rc_doe_summary_brief(const rc_doe_fit *fit, const rc_design *d, const cha
     const rc_doe_term *t = &fit->terms[k];
     if (__builtin_popcountll(t->term) != 1)
       continue;
-    put(&s, "; raising ");
-    put_term(&s, d, t->term);
+    rc_sink_printf(&s, "; raising ");
+    rc_design_term_put(&s, d, t->term);
     if (range > 0)
-      put(&s, " %g %%", 100 * range);
+      rc_sink_printf(&s, " %g %%", 100 * range);
     else
-      put(&s, " to its + level");
-    put(&s, " %s %s r.m.s. by about ", t->coef >= 0 ? "raises" : "lowers", response);
+      rc_sink_printf(&s, " to its + level");
+    rc_sink_printf(&s, " %s %s r.m.s. by about ", t->coef >= 0 ? "raises" : "lowers", response);
     put_num(&s, fabs(t->coef), 0);
     if (unit && *unit)
-      put(&s, " %s", unit);
+      rc_sink_printf(&s, " %s", unit);
     break;
   }
   return s.len;

@@ -322,41 +322,16 @@ rc_status rc_audit_run(const rc_design *frac, const double *y_full, const rc_doe
 
 /* ---------------------------------------------------------------- verdict */
 
-typedef struct {
-  char *buf;
-  size_t size, len;
-} sink;
-
-static void put(sink *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-
-static void put(sink *s, const char *fmt, ...)
-{
-  va_list ap;
-  va_start(ap, fmt);
-  size_t off = s->len < s->size ? s->len : s->size;
-  int n = vsnprintf(s->buf ? s->buf + off : NULL, s->buf ? s->size - off : 0, fmt, ap);
-  va_end(ap);
-  if (n > 0)
-    s->len += (size_t)n;
-}
-
-static void put_term(sink *s, const rc_design *d, uint64_t term)
-{
-  char name[RC_AUDIT_MAX_COLS * RC_DOE_NAME_MAX];
-  rc_design_term_name(d, term, name, sizeof name);
-  put(s, "%s", name);
-}
-
 /* The factors significant in the fraction, "c_sr, k_t and k_d". */
-static void put_significant(sink *s, const rc_audit *a, const rc_design *d)
+static void put_significant(rc_sink *s, const rc_audit *a, const rc_design *d)
 {
   size_t n = 0, total = 0;
   for (size_t c = 0; c < a->n_cols; ++c)
     total += a->factor[c].frac.significant;
   for (size_t c = 0; c < a->n_cols; ++c)
     if (a->factor[c].frac.significant) {
-      put(s, "%s", n == 0 ? "" : n + 1 == total ? " and " : ", ");
-      put_term(s, d, UINT64_C(1) << c);
+      rc_sink_printf(s, "%s", n == 0 ? "" : n + 1 == total ? " and " : ", ");
+      rc_design_term_put(s, d, UINT64_C(1) << c);
       ++n;
     }
 }
@@ -364,34 +339,33 @@ static void put_significant(sink *s, const rc_audit *a, const rc_design *d)
 size_t rc_audit_verdict(const rc_audit *a, const rc_design *frac, const char *response,
                         double speed_kmh, char *buf, size_t size)
 {
-  sink s = {buf, size, 0};
-  if (buf && size)
-    buf[0] = '\0';
-  put(&s, "the %zu-run study is %sreliable for this car", a->frac_runs, a->reliable ? "" : "not ");
+  rc_sink s;
+  rc_sink_init(&s, buf, size);
+  rc_sink_printf(&s, "the %zu-run study is %sreliable for this car", a->frac_runs, a->reliable ? "" : "not ");
   if (speed_kmh > 0)
-    put(&s, " at %g km/h", speed_kmh);
-  put(&s, " (%s), because ", response);
+    rc_sink_printf(&s, " at %g km/h", speed_kmh);
+  rc_sink_printf(&s, " (%s), because ", response);
   size_t n_sig = 0;
   for (size_t c = 0; c < a->n_cols; ++c)
     n_sig += a->factor[c].frac.significant;
   if (a->reliable && n_sig == 0) {
-    put(&s, "like the full %zu-run factorial it finds no factor significant, and both rank ",
+    rc_sink_printf(&s, "like the full %zu-run factorial it finds no factor significant, and both rank ",
         a->full_runs);
-    put_term(&s, frac, UINT64_C(1) << a->top_full);
-    put(&s, " first");
+    rc_design_term_put(&s, frac, UINT64_C(1) << a->top_full);
+    rc_sink_printf(&s, " first");
     return s.len;
   }
   if (a->reliable) {
-    put(&s, "the factors it calls significant (");
+    rc_sink_printf(&s, "the factors it calls significant (");
     put_significant(&s, a, frac);
-    put(&s, ") are those the full %zu-run factorial finds, with the same signs, and both rank ",
+    rc_sink_printf(&s, ") are those the full %zu-run factorial finds, with the same signs, and both rank ",
         a->full_runs);
-    put_term(&s, frac, UINT64_C(1) << a->top_full);
-    put(&s, " first (Kendall tau %.2f)", a->tau_frac);
+    rc_design_term_put(&s, frac, UINT64_C(1) << a->top_full);
+    rc_sink_printf(&s, " first (Kendall tau %.2f)", a->tau_frac);
     if (a->n_top && a->top[0].main_col < 0) {
-      put(&s, "; its largest interaction, ");
-      put_term(&s, frac, a->top[0].term);
-      put(&s, ", biases no main effect");
+      rc_sink_printf(&s, "; its largest interaction, ");
+      rc_design_term_put(&s, frac, a->top[0].term);
+      rc_sink_printf(&s, ", biases no main effect");
     }
     return s.len;
   }
@@ -399,19 +373,19 @@ size_t rc_audit_verdict(const rc_audit *a, const rc_design *frac, const char *re
     const rc_audit_factor *f = &a->factor[c];
     if (!is_false_positive(f))
       continue;
-    put(&s, "it calls ");
-    put_term(&s, frac, UINT64_C(1) << c);
-    put(&s, " significant (%+.2g), which the full %zu-run factorial ", f->frac.effect, a->full_runs);
+    rc_sink_printf(&s, "it calls ");
+    rc_design_term_put(&s, frac, UINT64_C(1) << c);
+    rc_sink_printf(&s, " significant (%+.2g), which the full %zu-run factorial ", f->frac.effect, a->full_runs);
     if (f->full.significant)
-      put(&s, "finds with the other sign (%+.2g)", f->full.effect);
+      rc_sink_printf(&s, "finds with the other sign (%+.2g)", f->full.effect);
     else if (f->full.effect == 0)
-      put(&s, "does not (its true effect is 0)");
+      rc_sink_printf(&s, "does not (its true effect is 0)");
     else
-      put(&s, "does not (true effect %+.2g)", f->full.effect);
+      rc_sink_printf(&s, "does not (true effect %+.2g)", f->full.effect);
     if (f->n_bias && fabs(f->bias[0].contribution) > 0.1 * fabs(f->frac.effect)) {
-      put(&s, ": its estimate is biased by its alias ");
-      put_term(&s, frac, f->bias[0].term);
-      put(&s, " (%+.2g)", f->bias[0].contribution);
+      rc_sink_printf(&s, ": its estimate is biased by its alias ");
+      rc_design_term_put(&s, frac, f->bias[0].term);
+      rc_sink_printf(&s, " (%+.2g)", f->bias[0].contribution);
     }
     return s.len;
   }
@@ -420,15 +394,15 @@ size_t rc_audit_verdict(const rc_audit *a, const rc_design *frac, const char *re
     if (!is_missed(a, f))
       continue;
     double top = fabs(a->factor[a->top_full].full.effect);
-    put(&s, "it misses ");
-    put_term(&s, frac, UINT64_C(1) << c);
-    put(&s, ", which the full %zu-run factorial finds significant with %.0f %% of the largest "
+    rc_sink_printf(&s, "it misses ");
+    rc_design_term_put(&s, frac, UINT64_C(1) << c);
+    rc_sink_printf(&s, ", which the full %zu-run factorial finds significant with %.0f %% of the largest "
         "effect (%+.2g)", a->full_runs, 100 * fabs(f->full.effect) / top, f->full.effect);
     return s.len;
   }
-  put(&s, "its largest effect is ");
-  put_term(&s, frac, UINT64_C(1) << a->top_frac);
-  put(&s, ", but the full %zu-run factorial's is ", a->full_runs);
-  put_term(&s, frac, UINT64_C(1) << a->top_full);
+  rc_sink_printf(&s, "its largest effect is ");
+  rc_design_term_put(&s, frac, UINT64_C(1) << a->top_frac);
+  rc_sink_printf(&s, ", but the full %zu-run factorial's is ", a->full_runs);
+  rc_design_term_put(&s, frac, UINT64_C(1) << a->top_full);
   return s.len;
 }

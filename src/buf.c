@@ -91,3 +91,21 @@ void rc_buf_number(rc_buf *b, double x)
   rc_buf_puts(b, text);
 }
 
+
+void rc_sink_init(rc_sink *s, char *buf, size_t size)
+{
+  *s = (rc_sink){buf, size, 0};
+  if (buf && size)
+    buf[0] = '\0';
+}
+
+void rc_sink_printf(rc_sink *s, const char *fmt, ...)
+{
+  va_list ap;
+  va_start(ap, fmt);
+  const size_t off = s->len < s->size ? s->len : s->size;
+  const int n = vsnprintf(s->buf ? s->buf + off : NULL, s->buf ? s->size - off : 0, fmt, ap);
+  va_end(ap);
+  if (n > 0)
+    s->len += (size_t)n;
+}

@@ -23,4 +23,17 @@ void rc_buf_printf(rc_buf *b, const char *fmt, ...) __attribute__((format(printf
  * non-finite value, which gnuplot treats as a missing point. */
 void rc_buf_number(rc_buf *b, double x);
 
+/* Text into a caller's fixed buffer, as snprintf fills it: what does not fit is cut
+ * off but still counted, so that the caller learns the size it needs. The core's
+ * summaries and verdicts are written through it. */
+typedef struct {
+  char *buf;     /* may be NULL with size 0: only count */
+  size_t size;
+  size_t len;    /* what the whole text needs, without the NUL */
+} rc_sink;
+
+/* An empty text in buf (when it has room). */
+void rc_sink_init(rc_sink *s, char *buf, size_t size);
+void rc_sink_printf(rc_sink *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
 #endif

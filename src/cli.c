@@ -289,7 +289,7 @@ static int parse_positive(const char *option, const char *text, double *out)
   return 0;
 }
 
-static int push(const char **list, size_t *n, size_t max, const char *option, const char *v)
+int rc_cli_push(const char **list, size_t *n, size_t max, const char *option, const char *v)
 {
   if (*n == max) {
     rc_error("%s: given more than %zu times", option, max);
@@ -301,17 +301,17 @@ static int push(const char **list, size_t *n, size_t max, const char *option, co
 
 static int opt_file(rc_cli_model *m, const char *v)
 {
-  return push(m->files, &m->n_files, RC_MAX_FILES, "-p", v);
+  return rc_cli_push(m->files, &m->n_files, RC_MAX_FILES, "-p", v);
 }
 
 static int opt_set(rc_cli_model *m, const char *v)
 {
-  return push(m->sets, &m->n_sets, RC_MAX_SETS, "--set", v);
+  return rc_cli_push(m->sets, &m->n_sets, RC_MAX_SETS, "--set", v);
 }
 
 static int opt_level(rc_cli_model *m, const char *v)
 {
-  return push(m->levels, &m->n_levels, RC_MAX_SETS, "--level", v);
+  return rc_cli_push(m->levels, &m->n_levels, RC_MAX_SETS, "--level", v);
 }
 
 static int opt_gd0(rc_cli_model *m, const char *v)

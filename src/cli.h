@@ -62,6 +62,9 @@ void rc_cli_params_text(rc_buf *b, const rc_params *p);
  * value (advancing *i when it was the next argument) or NULL when argv[*i] is not
  * `name`. Prints and sets *bad when the value is missing. */
 const char *rc_cli_value(const char *name, int argc, char **argv, int *i, int *bad);
+/* Appends v to a repeatable option's list of at most max; -1 with one line naming
+ * `option` when it is full. */
+int rc_cli_push(const char **list, size_t *n, size_t max, const char *option, const char *v);
 /* --format text|csv|json, shared by every command that has it. */
 typedef enum { RC_FMT_TEXT, RC_FMT_CSV, RC_FMT_JSON } rc_format;
 /* Parse a --format value, printing `ridecomfort: --format: ...` when it is bad. */

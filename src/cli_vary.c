@@ -16,26 +16,16 @@ void rc_cli_vary_init(rc_cli_vary *s, rc_cli_model *m)
   s->m = m;
 }
 
-static int push(const char **list, size_t *n, size_t max, const char *option, const char *v)
-{
-  if (*n == max) {
-    rc_error("%s: given more than %zu times", option, max);
-    return -1;
-  }
-  list[(*n)++] = v;
-  return 0;
-}
-
 int rc_cli_vary_option(rc_cli_vary *s, int argc, char **argv, int *i)
 {
   int bad = 0;
   const char *v;
   if ((v = rc_cli_value("--vary", argc, argv, i, &bad)))
-    return push(s->vary, &s->n_vary, s->grid ? 2 : RC_OPT_MAX_VARS, "--vary", v) ? -1 : 1;
+    return rc_cli_push(s->vary, &s->n_vary, s->grid ? 2 : RC_OPT_MAX_VARS, "--vary", v) ? -1 : 1;
   if (!bad && (v = rc_cli_value("--subject-to", argc, argv, i, &bad)))
-    return push(s->limit_text, &s->n_limits, RC_OPT_MAX_LIMITS, "--subject-to", v) ? -1 : 1;
+    return rc_cli_push(s->limit_text, &s->n_limits, RC_OPT_MAX_LIMITS, "--subject-to", v) ? -1 : 1;
   if (!bad && (v = rc_cli_value("--at", argc, argv, i, &bad)))
-    return push(s->at, &s->n_at, RC_OPT_MAX_CONDS, "--at", v) ? -1 : 1;
+    return rc_cli_push(s->at, &s->n_at, RC_OPT_MAX_CONDS, "--at", v) ? -1 : 1;
   return bad ? -1 : 0;
 }
 

@@ -981,3 +981,10 @@ int rc_design_term_name(const rc_design *d, uint64_t term, char *buf, size_t siz
   }
   return n;
 }
+
+void rc_design_term_put(rc_sink *s, const rc_design *d, uint64_t term)
+{
+  for (size_t c = 0, n = 0; c < d->n_cols; ++c)
+    if (term >> c & 1)
+      rc_sink_printf(s, "%s%s", n++ ? "*" : "", d->name[c]);
+}

@@ -12,6 +12,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "buf.h"
 #include "rc.h"
 #include "response_table.h"
 
@@ -143,6 +144,8 @@ rc_status rc_design_aliases(const rc_design *d, rc_alias *out, size_t *n_chains)
 
 /* Term name into buf: "k_t", "k_t*c_sr", "k_t*k_sf*k_sr*k_d". Returns snprintf's count. */
 int rc_design_term_name(const rc_design *d, uint64_t term, char *buf, size_t size);
+/* The same name appended to a text (summaries, verdicts). */
+void rc_design_term_put(rc_sink *s, const rc_design *d, uint64_t term);
 
 /* ---------------------------------------------------------- running a study */
 
