@@ -237,7 +237,7 @@ static void bench_audit(const rc_params *p)
   for (size_t k = 0; ok && k < 3; ++k)
     for (int j = 0; ok && j < 2; ++j) {
       for (size_t r = 0; r < 8192; ++r)
-        y[r] = resp[(r * 3 + k) * RC_N_RESPONSES + (size_t)j];
+        y[r] = rc_study_at(resp, 3, r, k)[j];
       ok = rc_audit_run(frac, y, &opt, &a) == RC_OK;
     }
   double t2 = now();

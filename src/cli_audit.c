@@ -371,7 +371,7 @@ int rc_cmd_doe_audit(int argc, char **argv)
   for (size_t j = 0; j < n_sel; ++j)
     for (size_t k = 0; k < m.n_speeds; ++k) {
       for (size_t r = 0; r < full->n_runs; ++r)
-        y[r] = resp[r * per_row + k * RC_N_RESPONSES + (size_t)sel[j]];
+        y[r] = rc_study_at(resp, m.n_speeds, r, k)[sel[j]];
       rc_audit a;
       st = rc_audit_run(frac, y, &fit_opt, &a);
       const char *name = rc_response_names[sel[j]];

@@ -209,7 +209,7 @@ static void json_runs_responses(rc_buf *b, const rc_design *d, const double *res
     rc_cli_design_json_run_levels(b, d, r);
     rc_buf_printf(b, ", \"responses\": [");
     for (size_t k = 0; k < n_speeds; ++k) {
-      const double *y = resp + (r * n_speeds + k) * RC_N_RESPONSES;
+      const double *y = rc_study_at(resp, n_speeds, r, k);
       rc_buf_printf(b, "%s{\"speed_kmh\": ", k ? ", " : "");
       rc_json_num(b, speeds[k]);
       for (int j = 0; j < RC_N_RESPONSES; ++j) {
