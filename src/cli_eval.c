@@ -479,96 +479,140 @@ static int eval_bands(const rc_cli_model *m, const breakdown_options *o, rc_band
   return RC_EXIT_OK;
 }
 
-int rc_cmd_eval(int argc, char **argv)
+/* What eval computed: the results at each speed, the static equilibrium and, with
+ * --breakdown, n_outputs breakdowns a speed. */
+typedef struct {
+  rc_result results[RC_MAX_SPEEDS];
+  rc_static st;
+  rc_breakdown *bd;
+} eval_run;
+
+static int eval_parse(int argc, char **argv, rc_cli_model *m, rc_format *fmt,
+                      breakdown_options *bo, rc_bands *bands)
 {
-  rc_cli_model m;
-  rc_format fmt = RC_FMT_TEXT;
-  rc_cli_model_init(&m);
-  m.max_speeds = RC_MAX_SPEEDS;
-  breakdown_options bo = {0, {RC_OUT_SEAT, RC_OUT_RAIL}, 2, NULL};
-  int status = parse_args(argc, argv, &m, &fmt, eval_usage, eval_option, &bo);
+  rc_cli_model_init(m);
+  m->max_speeds = RC_MAX_SPEEDS;
+  *bo = (breakdown_options){0, {RC_OUT_SEAT, RC_OUT_RAIL}, 2, NULL};
+  const int status = parse_args(argc, argv, m, fmt, eval_usage, eval_option, bo);
   if (status != RC_CLI_CONTINUE)
     return status;
-  rc_bands bands;
-  if (eval_bands(&m, &bo, &bands) != RC_EXIT_OK)
+  if (eval_bands(m, bo, bands) != RC_EXIT_OK)
     return RC_EXIT_USAGE;
-  if (bo.on && fmt == RC_FMT_CSV) {
+  if (bo->on && *fmt == RC_FMT_CSV) {
     rc_error("eval: --breakdown has no csv form: use --format text or json");
     return RC_EXIT_USAGE;
   }
+  return RC_CLI_CONTINUE;
+}
 
-  rc_modal *modal = modal_of(&m.params, "eval");
+/* The r.m.s. at every speed (one modal form), the health warnings and breakdowns. */
+static int eval_compute(const rc_cli_model *m, const breakdown_options *bo, const rc_bands *bands,
+                        eval_run *run)
+{
+  rc_modal *modal = modal_of(&m->params, "eval");
   if (!modal)
     return RC_EXIT_FAILURE;
   rc_eval *ev = rc_eval_alloc();
-  rc_result results[RC_MAX_SPEEDS];
   rc_status s = ev ? RC_OK : RC_ERR_NOMEM;
-  for (size_t k = 0; s == RC_OK && k < m.n_speeds; ++k) {
-    rc_conditions c = m.cond;
-    c.speed_kmh = m.speeds[k];
-    s = rc_eval_modal(ev, modal, &c, &results[k]);
+  for (size_t k = 0; s == RC_OK && k < m->n_speeds; ++k) {
+    rc_conditions c = m->cond;
+    c.speed_kmh = m->speeds[k];
+    s = rc_eval_modal(ev, modal, &c, &run->results[k]);
   }
   rc_eval_free(ev);
-  const rc_static st = *rc_modal_static(modal);
-  warn_health(modal, &st);
-  rc_breakdown *bd = s == RC_OK && bo.on ? eval_breakdowns(&m, &bo, &bands, modal) : NULL;
+  run->st = *rc_modal_static(modal);
+  warn_health(modal, &run->st);
+  run->bd = s == RC_OK && bo->on ? eval_breakdowns(m, bo, bands, modal) : NULL;
   rc_modal_free(modal);
   if (s != RC_OK) {
     rc_error("eval: %s", rc_strerror(s));
     return RC_EXIT_FAILURE;
   }
-  if (bo.on && !bd)
+  if (bo->on && !run->bd)
     return RC_EXIT_FAILURE;
-  for (size_t k = 0; k < m.n_speeds; ++k)
-    if (!results[k].converged)
+  for (size_t k = 0; k < m->n_speeds; ++k)
+    if (!run->results[k].converged)
       rc_error("eval: warning: at %g km/h the frequency integral did not converge to 1e-6; "
-               "estimated relative error %.2g", m.speeds[k], results[k].error_estimate);
-  if (fmt == RC_FMT_CSV)
-    print_csv_header();
-  rc_buf json;   /* JSON is written whole, or not at all */
+               "estimated relative error %.2g", m->speeds[k], run->results[k].error_estimate);
+  return RC_EXIT_OK;
+}
+
+static void eval_emit_text(const rc_cli_model *m, const breakdown_options *bo, const eval_run *run)
+{
+  for (size_t k = 0; k < m->n_speeds; ++k) {
+    rc_conditions c = m->cond;
+    c.speed_kmh = m->speeds[k];
+    print_text(m, &c, &run->results[k], &run->st);
+    for (size_t j = 0; run->bd && j < bo->n_outputs; ++j)
+      rc_cli_breakdown_text(stdout, &run->bd[k * bo->n_outputs + j]);
+  }
+  print_static(&run->st, &m->limits);
+  if (run->bd)
+    print_claims(m, bo, run->bd);
+}
+
+static void eval_emit_csv(const rc_cli_model *m, const eval_run *run)
+{
+  print_csv_header();
+  for (size_t k = 0; k < m->n_speeds; ++k) {
+    rc_conditions c = m->cond;
+    c.speed_kmh = m->speeds[k];
+    print_csv(m, &c, &run->results[k], &run->st);
+  }
+}
+
+/* One object, or an array of one a speed; written whole, or not at all. */
+static int eval_emit_json(const rc_cli_model *m, const breakdown_options *bo, const eval_run *run)
+{
+  rc_buf json;
   rc_buf_init(&json);
-  if (fmt == RC_FMT_JSON && m.n_speeds > 1)
-    rc_buf_puts(&json, "[");
-  for (size_t k = 0; k < m.n_speeds; ++k) {
-    rc_conditions c = m.cond;
-    c.speed_kmh = m.speeds[k];
-    const rc_breakdown *b = bd ? bd + k * bo.n_outputs : NULL;
-    if (fmt == RC_FMT_TEXT) {
-      print_text(&m, &c, &results[k], &st);
-      for (size_t j = 0; b && j < bo.n_outputs; ++j)
-        rc_cli_breakdown_text(stdout, &b[j]);
-    } else if (fmt == RC_FMT_CSV) {
-      print_csv(&m, &c, &results[k], &st);
-    } else {
-      rc_buf_puts(&json, k ? ", " : "");
-      json_eval(&json, &m, &c, &results[k], &st);
-      if (b) {
-        rc_buf_puts(&json, ", \"breakdown\": [");
-        for (size_t j = 0; j < bo.n_outputs; ++j) {
-          rc_buf_puts(&json, j ? ", " : "");
-          rc_cli_breakdown_json(&json, &b[j]);
-        }
-        rc_buf_puts(&json, "]");
+  rc_buf_puts(&json, m->n_speeds > 1 ? "[" : "");
+  for (size_t k = 0; k < m->n_speeds; ++k) {
+    rc_conditions c = m->cond;
+    c.speed_kmh = m->speeds[k];
+    rc_buf_puts(&json, k ? ", " : "");
+    json_eval(&json, m, &c, &run->results[k], &run->st);
+    if (run->bd) {
+      rc_buf_puts(&json, ", \"breakdown\": [");
+      for (size_t j = 0; j < bo->n_outputs; ++j) {
+        rc_buf_puts(&json, j ? ", " : "");
+        rc_cli_breakdown_json(&json, &run->bd[k * bo->n_outputs + j]);
       }
-      rc_buf_puts(&json, "}");
+      rc_buf_puts(&json, "]");
     }
+    rc_buf_puts(&json, "}");
   }
-  if (fmt == RC_FMT_TEXT)
-    print_static(&st, &m.limits);
-  if (fmt == RC_FMT_TEXT && bd)
-    print_claims(&m, &bo, bd);
-  free(bd);
-  if (fmt == RC_FMT_JSON) {
-    rc_buf_puts(&json, m.n_speeds > 1 ? "]\n" : "\n");
-    if (json.failed) {
-      rc_buf_free(&json);
-      rc_error("eval: %s", rc_strerror(RC_ERR_NOMEM));
-      return RC_EXIT_FAILURE;
-    }
+  rc_buf_puts(&json, m->n_speeds > 1 ? "]\n" : "\n");
+  const int ok = !json.failed;
+  if (ok)
     fputs(json.data, stdout);
-  }
+  else
+    rc_error("eval: %s", rc_strerror(RC_ERR_NOMEM));
   rc_buf_free(&json);
-  return ferror(stdout) ? RC_EXIT_FAILURE : RC_EXIT_OK;
+  return ok ? RC_EXIT_OK : RC_EXIT_FAILURE;
+}
+
+int rc_cmd_eval(int argc, char **argv)
+{
+  rc_cli_model m;
+  rc_format fmt = RC_FMT_TEXT;
+  breakdown_options bo;
+  rc_bands bands;
+  int status = eval_parse(argc, argv, &m, &fmt, &bo, &bands);
+  if (status != RC_CLI_CONTINUE)
+    return status;
+  eval_run run = {.bd = NULL};
+  status = eval_compute(&m, &bo, &bands, &run);
+  if (status == RC_EXIT_OK && fmt == RC_FMT_TEXT)
+    eval_emit_text(&m, &bo, &run);
+  else if (status == RC_EXIT_OK && fmt == RC_FMT_CSV)
+    eval_emit_csv(&m, &run);
+  else if (status == RC_EXIT_OK)
+    status = eval_emit_json(&m, &bo, &run);
+  free(run.bd);
+  if (status == RC_EXIT_OK && ferror(stdout))
+    status = RC_EXIT_FAILURE;
+  return status;
 }
 
 /* ------------------------------------------------------------------ psd */
