@@ -156,18 +156,11 @@ static int fill_paper_std(rc_design *d)
 }
 
 /* Build the design the options describe, order it and check it. */
-int rc_design_info_build(const rc_cli_design_opts *o, rc_design_info *di)
+/* The design of --design KIND (paper, full, fractional or a file) over the n named
+ * factors; -1 after a message. */
+static int design_generate(const rc_cli_design_opts *o, const char *kind, const char *const *names,
+                           size_t n, rc_design_info *di)
 {
-  memset(di, 0, sizeof *di);
-  const char *names[RC_N_FACTORS];
-  size_t n = RC_N_FACTORS;
-  for (size_t f = 0; f < RC_N_FACTORS; ++f)
-    names[f] = rc_factor_table[f].name;
-  if (o->factors && parse_factor_list(o->factors, names, &n))
-    return -1;
-  const char *kind = o->kind;
-  if (!kind)
-    kind = o->generators ? "fractional" : o->factors ? "full" : "paper";
   rc_design_error err = {0};
   rc_status st = RC_OK;
   if (!strcmp(kind, "paper")) {
@@ -186,14 +179,11 @@ int rc_design_info_build(const rc_cli_design_opts *o, rc_design_info *di)
     snprintf(di->kind, sizeof di->kind, "2^%zu full factorial", n);
   } else if (!strcmp(kind, "fractional")) {
     const char *gens = o->generators;
-    if (!gens) {
-      if (n != RC_N_FACTORS) {
-        rc_error("--design fractional: give --generators");
-        return -1;
-      }
-      gens = RC_DOE_PAPER_GENERATORS;
+    if (!gens && n != RC_N_FACTORS) {
+      rc_error("--design fractional: give --generators");
+      return -1;
     }
-    st = rc_design_fractional(names, n, gens, &di->d, &err);
+    st = rc_design_fractional(names, n, gens ? gens : RC_DOE_PAPER_GENERATORS, &di->d, &err);
     if (st != RC_OK) {
       rc_error("--generators: '%s': %s", err.name, rc_strerror(st));
       return -1;
@@ -203,25 +193,36 @@ int rc_design_info_build(const rc_cli_design_opts *o, rc_design_info *di)
       rc_error("--design %s: a design from a file takes no --factors or --generators", kind);
       return -1;
     }
-    if (design_from_file(kind, di))
-      return -1;
+    return design_from_file(kind, di);
   }
   if (st != RC_OK) {
     rc_error("--factors: %s%s%s", err.name, *err.name ? ": " : "", rc_strerror(st));
     return -1;
   }
-  if (!di->from_file && !di->spec[0]) {
-    size_t len = (size_t)snprintf(di->spec, sizeof di->spec, "%s:", kind);
-    for (size_t c = 0; c < n && len < sizeof di->spec; ++c)
-      len +=
-          (size_t)snprintf(di->spec + len, sizeof di->spec - len, "%s%s", c ? "," : "", names[c]);
-    if (o->generators && len < sizeof di->spec)
-      snprintf(di->spec + len, sizeof di->spec - len, ":%s", o->generators);
-  }
-  if (di->from_file)
-    snprintf(di->spec, sizeof di->spec, "file");
+  return 0;
+}
 
-  int paper = rc_design_is_paper(di->d);
+/* The settings line's design: "full:k_t,c_sf" with ":GENERATORS", "paper" or "file". */
+static void design_spec(const rc_cli_design_opts *o, const char *kind, const char *const *names,
+                        size_t n, rc_design_info *di)
+{
+  if (di->from_file) {
+    snprintf(di->spec, sizeof di->spec, "file");
+    return;
+  }
+  if (di->spec[0])
+    return;
+  size_t len = (size_t)snprintf(di->spec, sizeof di->spec, "%s:", kind);
+  for (size_t c = 0; c < n && len < sizeof di->spec; ++c)
+    len += (size_t)snprintf(di->spec + len, sizeof di->spec - len, "%s%s", c ? "," : "", names[c]);
+  if (o->generators && len < sizeof di->spec)
+    snprintf(di->spec + len, sizeof di->spec - len, ":%s", o->generators);
+}
+
+/* --order paper|std|random|file, checked against what the design can do. */
+static int design_order(const rc_cli_design_opts *o, const char *kind, int paper,
+                        rc_design_info *di)
+{
   const char *order = o->order ? o->order : di->from_file ? "file" : paper ? "paper" : "std";
   snprintf(di->order, sizeof di->order, "%s", order);
   di->seed = o->seed;
@@ -235,34 +236,60 @@ int rc_design_info_build(const rc_cli_design_opts *o, rc_design_info *di)
   }
   if (di->from_file && paper && !di->has_std && fill_paper_std(di->d))
     return -1;
-  rc_order ord = !strcmp(order, "paper") ? RC_ORDER_PAPER
-               : !strcmp(order, "random") ? RC_ORDER_RANDOM : RC_ORDER_STD;
-  if (strcmp(order, "file")) {
-    st = rc_design_order(di->d, ord, o->seed);
-    if (st != RC_OK && ord == RC_ORDER_STD && di->from_file) {
-      rc_error("--order std: the std column of %s does not number the runs 1 to %zu once each",
-               kind, di->d->n_runs);
-      return -1;
-    }
-    if (st != RC_OK) {
-      rc_error("--order %s: %s", order, rc_strerror(st));
-      return -1;
-    }
+  if (!strcmp(order, "file"))
+    return 0;
+  const rc_order ord = !strcmp(order, "paper") ? RC_ORDER_PAPER
+                     : !strcmp(order, "random") ? RC_ORDER_RANDOM : RC_ORDER_STD;
+  const rc_status st = rc_design_order(di->d, ord, o->seed);
+  if (st != RC_OK && ord == RC_ORDER_STD && di->from_file) {
+    rc_error("--order std: the std column of %s does not number the runs 1 to %zu once each",
+             kind, di->d->n_runs);
+    return -1;
   }
-  st = rc_design_check(di->d, &di->props);
+  if (st != RC_OK) {
+    rc_error("--order %s: %s", order, rc_strerror(st));
+    return -1;
+  }
+  return 0;
+}
+
+/* Its properties, and the words for its kind ("2^(13-8) fractional factorial, ..."). */
+static int design_describe(const char *kind, int paper, rc_design_info *di)
+{
+  const rc_status st = rc_design_check(di->d, &di->props);
   if (st != RC_OK) {
     rc_error("design: %s", rc_strerror(st));
     return -1;
   }
   const rc_design_props *p = &di->props;
-  size_t k = di->d->n_cols, runs = di->d->n_runs;
-  if (di->from_file) {
+  const size_t k = di->d->n_cols, runs = di->d->n_runs;
+  if (di->from_file)
     snprintf(di->kind, sizeof di->kind, "design from %s", kind);
-  } else if (p->regular && runs < ((size_t)1 << k)) {
+  else if (p->regular && runs < ((size_t)1 << k))
     snprintf(di->kind, sizeof di->kind, "%s2^(%zu-%zu) fractional factorial, resolution %s",
              paper ? "the paper's " : "", k, k - p->rank, resolution_roman(p->resolution));
-  }
   return 0;
+}
+
+int rc_design_info_build(const rc_cli_design_opts *o, rc_design_info *di)
+{
+  memset(di, 0, sizeof *di);
+  const char *names[RC_N_FACTORS];
+  size_t n = RC_N_FACTORS;
+  for (size_t f = 0; f < RC_N_FACTORS; ++f)
+    names[f] = rc_factor_table[f].name;
+  if (o->factors && parse_factor_list(o->factors, names, &n))
+    return -1;
+  const char *kind = o->kind;
+  if (!kind)
+    kind = o->generators ? "fractional" : o->factors ? "full" : "paper";
+  if (design_generate(o, kind, names, n, di))
+    return -1;
+  design_spec(o, kind, names, n, di);
+  const int paper = rc_design_is_paper(di->d);
+  if (design_order(o, kind, paper, di))
+    return -1;
+  return design_describe(kind, paper, di);
 }
 
 /* Balance and orthogonality warnings (least squares still analyses the table). */
