@@ -95,89 +95,116 @@ static char *strip_shard(const char *settings, size_t *k, size_t *n)
   return copy;
 }
 
+/* The shards read so far: the first one's study and settings, the outputs of every
+ * point, and which points and shards have been seen. */
+typedef struct {
+  sens_study s;
+  char *first;           /* the settings line without its shard, from the first file */
+  const char *first_path;
+  size_t n_shards;
+  double *y;
+  unsigned char *seen, *shard_seen;
+} merge_state;
+
+static size_t merge_points(const merge_state *ms)
+{
+  return ms->s.n * group_size(&ms->s);
+}
+
+/* The first file sets the study and allocates the tables. */
+static int merge_start(merge_state *ms, const char *path, char *base, size_t n)
+{
+  if (rc_sens_cli_from_settings(base, &ms->s) || n < 1) {
+    rc_error("%s: the settings line is malformed", path);
+    return RC_EXIT_USAGE;
+  }
+  ms->first = base;
+  ms->first_path = path;
+  ms->n_shards = n;
+  const size_t np = merge_points(ms);
+  ms->y = malloc(np * ms->s.n_speeds * RC_N_OUTPUTS * sizeof *ms->y);
+  ms->seen = calloc(np, 1);
+  ms->shard_seen = calloc(n, 1);
+  if (!ms->y || !ms->seen || !ms->shard_seen) {
+    rc_error("sensitivity merge: out of memory");
+    return RC_EXIT_FAILURE;
+  }
+  return RC_EXIT_OK;
+}
+
+/* One shard's output: its settings must be the first file's, its shard new. */
+static int merge_file(merge_state *ms, const char *path, int first)
+{
+  size_t length;
+  char *text = rc_read_file(path, &length);
+  if (!text) {
+    rc_error("%s: %s", path, strerror(errno));
+    return RC_EXIT_USAGE;
+  }
+  char *settings = shard_settings(text);
+  size_t k = 0, n = 0;
+  char *base = settings ? strip_shard(settings, &k, &n) : NULL;
+  int rc = base ? RC_EXIT_OK : RC_EXIT_USAGE;
+  if (!settings)
+    rc_error("%s: no '# ridecomfort sensitivity' settings line (not a shard's output)", path);
+  else if (first && base) {
+    rc = merge_start(ms, path, base, n);
+    if (ms->first == base)
+      base = NULL;   /* kept */
+  } else if (base && (strcmp(base, ms->first) || n != ms->n_shards)) {
+    rc_error("%s: run with other settings than %s (mixed settings)", path, ms->first_path);
+    rc = RC_EXIT_USAGE;
+  }
+  if (rc == RC_EXIT_OK && (k < 1 || k > ms->n_shards || ms->shard_seen[k - 1]++)) {
+    rc_error("%s: shard %zu/%zu given twice", path, k, ms->n_shards);
+    rc = RC_EXIT_USAGE;
+  }
+  if (rc == RC_EXIT_OK && read_rows(path, &ms->s, ms->y, ms->seen))
+    rc = RC_EXIT_USAGE;
+  free(base);
+  free(text);
+  return rc;
+}
+
+/* Every point of the study, from some shard. */
+static int merge_complete(const merge_state *ms)
+{
+  const size_t np = merge_points(ms);
+  for (size_t q = 0; q < np; ++q)
+    if (!ms->seen[q]) {
+      size_t given = 0;
+      for (size_t k = 0; k < ms->n_shards; ++k)
+        given += ms->shard_seen[k];
+      rc_error("sensitivity merge: point %zu is missing (%zu of %zu shards given)", q, given,
+               ms->n_shards);
+      return 0;
+    }
+  return 1;
+}
+
 int rc_cmd_sensitivity_merge(int argc, char **argv)
 {
   rc_merge_args args;
   const int st = rc_cli_merge_args(argc, argv, "sensitivity merge", merge_usage, 1, &args);
   if (st != RC_CLI_CONTINUE)
     return st;
-  const char *out = args.out, *const *files = args.files;
-  const size_t n_files = args.n_files;
-  const rc_format fmt = args.fmt;
-  sens_study s;
-  char *first = NULL;
-  double *y = NULL, *u = NULL;
-  unsigned char *seen = NULL, *shard_seen = NULL;
-  size_t n_shards = 0;
-  int rc = RC_EXIT_USAGE;
-  for (size_t f = 0; f < n_files; ++f) {
-    size_t length;
-    char *text = rc_read_file(files[f], &length);
-    if (!text) {
-      rc_error("%s: %s", files[f], strerror(errno));
-      goto done;
-    }
-    char *settings = shard_settings(text);
-    size_t k = 0, n = 0;
-    char *base = settings ? strip_shard(settings, &k, &n) : NULL;
-    int ok = base != NULL;
-    if (!settings)
-      rc_error("%s: no '# ridecomfort sensitivity' settings line (not a shard's output)",
-               files[f]);
-    else if (f == 0 && (rc_sens_cli_from_settings(base, &s) || n < 1)) {
-      rc_error("%s: the settings line is malformed", files[f]);
-      ok = 0;
-    } else if (f > 0 && (strcmp(base, first) || n != n_shards)) {
-      rc_error("%s: run with other settings than %s (mixed settings)", files[f], files[0]);
-      ok = 0;
-    }
-    if (ok && f == 0) {
-      first = base;
-      base = NULL;
-      n_shards = n;
-      size_t np = s.n * group_size(&s);
-      y = malloc(np * s.n_speeds * RC_N_OUTPUTS * sizeof *y);
-      seen = calloc(np, 1);
-      shard_seen = calloc(n_shards, 1);
-      if (!y || !seen || !shard_seen) {
-        rc_error("sensitivity merge: out of memory");
-        rc = RC_EXIT_FAILURE;
-        ok = 0;
-      }
-    }
-    if (ok && (k < 1 || k > n_shards || shard_seen[k - 1]++)) {
-      rc_error("%s: shard %zu/%zu given twice", files[f], k, n_shards);
-      ok = 0;
-    }
-    if (ok && read_rows(files[f], &s, y, seen))
-      ok = 0;
-    free(base);
-    free(text);
-    if (!ok)
-      goto done;
-  }
-  size_t np = s.n * group_size(&s);
-  for (size_t q = 0; q < np; ++q)
-    if (!seen[q]) {
-      size_t missing = 0;
-      for (size_t k = 0; k < n_shards; ++k)
-        missing += !shard_seen[k];
-      rc_error("sensitivity merge: point %zu is missing (%zu of %zu shards given)", q,
-               n_shards - missing, n_shards);
-      goto done;
-    }
-  if (rc_sens_cli_points(&s, &u) != RC_OK) {
+  merge_state ms = {.first = NULL};
+  int rc = RC_EXIT_OK;
+  for (size_t f = 0; rc == RC_EXIT_OK && f < args.n_files; ++f)
+    rc = merge_file(&ms, args.files[f], f == 0);
+  if (rc == RC_EXIT_OK && !merge_complete(&ms))
+    rc = RC_EXIT_USAGE;
+  double *u = NULL;
+  if (rc == RC_EXIT_OK && rc_sens_cli_points(&ms.s, &u) != RC_OK) {
     rc_error("sensitivity merge: out of memory");
     rc = RC_EXIT_FAILURE;
-    goto done;
   }
-  rc = rc_sens_cli_emit(&s, u, y, fmt, out);
-done:
-  free(first);
-  free(y);
+  if (rc == RC_EXIT_OK)
+    rc = rc_sens_cli_emit(&ms.s, u, ms.y, args.fmt, args.out);
+  free(ms.first);
+  free(ms.y);
   free(u);
-  free(seen);
-  free(shard_seen);
+  free(ms.seen);
+  free(ms.shard_seen);
   return rc;
 }
-
