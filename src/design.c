@@ -175,6 +175,7 @@ static void fill_regular(rc_design *d, const int *basic_of_col, const uint32_t *
 rc_status rc_design_full(const char *const *names, size_t n, rc_design **out,
                          rc_design_error *err)
 {
+  *out = NULL;
   if (n == 0 || n > MAX_BASIC) {
     set_error(err, RC_ERR_RANGE, "", 0);
     return RC_ERR_RANGE;
@@ -302,6 +303,7 @@ static rc_status split_generators(const char *text, generator *g, size_t max, si
 rc_status rc_design_fractional(const char *const *names, size_t n, const char *generators,
                                rc_design **out, rc_design_error *err)
 {
+  *out = NULL;
   if (n == 0 || n > RC_DOE_MAX_COLS) {
     set_error(err, RC_ERR_RANGE, "", 0);
     return RC_ERR_RANGE;

@@ -36,6 +36,13 @@ typedef struct {
   rc_factor *factor;               /* column's model factor, RC_FACTOR_NONE when not one */
 } rc_design;
 
+/* Constructors come in two kinds, each in one style. Those that can fail only for
+ * memory (alloc, copy) return the design or NULL, as gsl_matrix_alloc does. Those
+ * that build a design from a specification (full, fractional, paper) can fail for
+ * what they are given: they return an rc_status, write the design to *out (NULL on
+ * failure) and, where a token can be at fault, name it in an rc_design_error. Every
+ * design is released with rc_design_free. */
+
 /* All levels -1, run[r] = r + 1, std unknown, names empty. n_cols <= RC_DOE_MAX_COLS. */
 rc_design *rc_design_alloc(size_t n_runs, size_t n_cols);
 void rc_design_free(rc_design *d);

@@ -68,6 +68,12 @@ static void test_full(void)
   rc_design_error err;
   is_int(rc_design_full(dup, 3, &d, &err), RC_ERR_DUPLICATE, "full factorial: duplicate refused");
   ok(!strcmp(err.name, "A"), "duplicate names the column");
+  ok(d == NULL, "a refused design leaves *out NULL (the constructors' style, doe.h)");
+  rc_design sentinel;
+  d = &sentinel;
+  is_int(rc_design_fractional(dup, 3, "B=A", &d, &err), RC_ERR_DUPLICATE,
+         "fractional: duplicate names refused");
+  ok(d == NULL, "fractional: a refused design leaves *out NULL");
 }
 
 static void test_half_fraction(void)
