@@ -90,6 +90,8 @@ void rc_tui_state_init(rc_tui_state *s, const rc_params *params, const rc_condit
                        double range);
 void rc_tui_state_free(rc_tui_state *s);
 bool rc_tui_unsaved(const rc_tui_state *s);
+/* The same design at the same conditions (the limits aside). */
+bool rc_tui_point_same(const rc_tui_point *x, const rc_tui_point *y);
 rc_tui_row rc_tui_current_row(const rc_tui_state *s);
 
 /* Edits. Each validates the whole new point (bounds, conditions) and on success

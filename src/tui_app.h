@@ -144,6 +144,61 @@ void rc_tui_draw_now(app *a);
  * end returns; any other key is swallowed with a hint */
 int rc_tui_ask(app *a, const char *question, const char *answers);
 
+/* tui.c: the key table, dispatch and the loop */
+void rc_tui_log_message(app *a);          /* the key's message into the log (L) */
+void rc_tui_relayout(app *a);             /* the regions for LINES x COLS */
+void rc_tui_draw_keys(app *a);            /* the key line, from the key table */
+/* tui_draw.c: the frame (title, table, summary, modes view, status line) */
+const char *rc_tui_base_name(const char *path);
+const char *rc_tui_baseline_label(const app *a);   /* "start of session", a file, ... */
+void rc_tui_set_attrs(app *a);            /* the roles' attributes and colours */
+/* tui_effects.c: the main-effects panel */
+void rc_tui_draw_effects(app *a);
+/* the selected factor's own effect ("seat +0.0421 t 5.1 significant, ..."), or "" */
+void rc_tui_factor_effect(const app *a, int f, char *buf, size_t size);
+/* tui_psd.c: the PSD plot(s) */
+void rc_tui_draw_psd(app *a);
+/* tui_prompt.c: keys in, lines typed, the pager */
+int rc_tui_read_key(app *a);              /* the keyboard's or the replay's next key */
+const char *rc_tui_key_label(int key, char *buf, size_t size);   /* "Up", "C-r", "x" */
+int rc_tui_key_named(const char *name);   /* the key a label names, or 0 */
+/* a file name: ~ and Tab completion */
+bool rc_tui_prompt_file(app *a, const char *label, const char *initial, char *out, size_t size);
+/* a full-screen list of n_items items (item_size bytes each) that scrolls */
+void rc_tui_pager(app *a, const char *title, const char *items, size_t n_items, size_t item_size,
+                  const char *empty);
+/* tui_session.c: open, save, recovery, a scenario reopened */
+bool rc_tui_save(app *a);                 /* asks for the file; false when not saved */
+next_step rc_tui_act_save(app *a);
+next_step rc_tui_act_open(app *a);
+bool rc_tui_write_recovery(app *a, char *path, size_t size);
+void rc_tui_offer_recovery(app *a);
+void rc_tui_reopen_scenario(app *a);
+/* tui_edit.c: cursor moves and edits of the design */
+next_step rc_tui_act_up(app *a);
+next_step rc_tui_act_down(app *a);
+next_step rc_tui_act_prev_section(app *a);
+next_step rc_tui_act_next_section(app *a);
+next_step rc_tui_act_page_up(app *a);
+next_step rc_tui_act_page_down(app *a);
+next_step rc_tui_act_first(app *a);
+next_step rc_tui_act_last(app *a);
+next_step rc_tui_act_plus(app *a);
+next_step rc_tui_act_minus(app *a);
+next_step rc_tui_act_plus10(app *a);
+next_step rc_tui_act_minus10(app *a);
+next_step rc_tui_act_enter(app *a);
+next_step rc_tui_act_reset_row(app *a);
+next_step rc_tui_act_reset_all(app *a);
+next_step rc_tui_act_baseline(app *a);
+next_step rc_tui_act_undo(app *a);
+next_step rc_tui_act_redo(app *a);
+next_step rc_tui_act_find(app *a);
+next_step rc_tui_act_find_next(app *a);
+next_step rc_tui_mouse(app *a);           /* a click selects a row, the wheel moves */
+/* tui_replay.c: the benchmark's key script and its timings */
+bool rc_tui_load_script(app *a, const char *path, char *err, size_t size);
+void rc_tui_report_times(const app *a);
 /* tui_ride.c: seat and rail r.m.s., comfort, the seat's readouts */
 void rc_tui_draw_ride(app *a, const rc_tui_rect *r);
 /* tui_triangle.c: road holding and working space beside the ride values */

@@ -238,6 +238,16 @@ bool rc_tui_unsaved(const rc_tui_state *s)
   return memcmp(&s->now, &s->saved, sizeof s->saved) != 0;
 }
 
+bool rc_tui_point_same(const rc_tui_point *x, const rc_tui_point *y)
+{
+  return !memcmp(&x->params, &y->params, sizeof x->params) &&
+         x->cond.speed_kmh == y->cond.speed_kmh && x->cond.gd0 == y->cond.gd0 &&
+         x->cond.waviness == y->cond.waviness && x->cond.weighting == y->cond.weighting &&
+         x->cond.f1 == y->cond.f1 && x->cond.f2 == y->cond.f2 &&
+         x->cond.coherence_model == y->cond.coherence_model &&
+         x->cond.coherence == y->cond.coherence;
+}
+
 rc_tui_row rc_tui_current_row(const rc_tui_state *s)
 {
   return rc_tui_view_row(s->view, s->cursor[s->view]);
