@@ -286,6 +286,141 @@ static int check_fraction(const rc_design *d)
   return 0;
 }
 
+/* The options and the model, with the paper's 30/60/90 km/h when no speed is given,
+ * and the responses selected (seat and rail by default). */
+static int audit_parse(int argc, char **argv, audit_opts *o, rc_format *fmt, int *sel,
+                       size_t *n_sel)
+{
+  const char *const help[] = {usage, rc_cli_design_help, rc_cli_model_help, NULL};
+  const int status = rc_cli_parse(argc, argv, help, fmt, take_option, o);
+  if (status != RC_CLI_CONTINUE)
+    return status;
+  rc_cli_model *m = o->m;
+  if (!o->speeds_given) {
+    static const double paper_speeds[] = {30, 60, 90};   /* the paper's, as doe */
+    m->n_speeds = 3;
+    memcpy(m->speeds, paper_speeds, sizeof paper_speeds);
+    m->cond.speed_kmh = m->speeds[0];
+  }
+  sel[0] = RC_RESP_SEAT, sel[1] = RC_RESP_RAIL, *n_sel = 2;
+  if (rc_cli_model_finish(m) != RC_EXIT_OK)
+    return RC_EXIT_USAGE;
+  if (o->an.responses && rc_cli_responses_select(o->an.responses, rc_response_names,
+                                                 RC_N_RESPONSES, sel, n_sel, "",
+                                                 rc_response_list()))
+    return RC_EXIT_USAGE;
+  if (o->an.interactions) {
+    rc_error("doe audit: --interactions: the audit compares main-effects analyses");
+    return RC_EXIT_USAGE;
+  }
+  return RC_CLI_CONTINUE;
+}
+
+/* The fraction of the design options, and the full factorial of its factors. */
+static int audit_designs(const audit_opts *o, rc_design **frac, rc_design **full)
+{
+  *full = NULL;
+  if (!(*frac = rc_cli_design_build(&o->design)))
+    return RC_EXIT_USAGE;
+  if (check_fraction(*frac))
+    return RC_EXIT_USAGE;
+  const char *names[RC_AUDIT_MAX_COLS];
+  for (size_t c = 0; c < (*frac)->n_cols; ++c)
+    names[c] = (*frac)->name[c];
+  if (rc_design_full(names, (*frac)->n_cols, full, NULL) != RC_OK) {
+    rc_error("doe audit: out of memory");
+    return RC_EXIT_FAILURE;
+  }
+  return RC_EXIT_OK;
+}
+
+/* Every run of the full factorial at every speed (rc_study_at's layout), with
+ * progress; NULL after a message. */
+static double *audit_run_full(const audit_opts *o, const rc_design *full)
+{
+  const rc_cli_model *m = o->m;
+  double *resp = malloc(full->n_runs * m->n_speeds * RC_N_RESPONSES * sizeof *resp);
+  if (!resp) {
+    rc_error("doe audit: out of memory");
+    return NULL;
+  }
+  rc_study s;
+  rc_study_init(&s, &m->base, m->speeds, m->n_speeds);
+  s.range = m->range;
+  s.cond = m->cond;
+  s.threads = o->threads;
+  rc_io_progress ps;
+  rc_io_progress_begin(&ps, "ridecomfort doe audit", "full-factorial runs");
+  s.progress = rc_io_progress_fn;
+  s.progress_ctx = &ps;
+  size_t bad_row = 0;
+  const rc_status st = rc_study_run(full, &s, resp, &bad_row);
+  rc_io_progress_end(&ps);
+  if (st != RC_OK) {
+    rc_error("doe audit: full factorial run %zu: %s", bad_row + 1, rc_strerror(st));
+    free(resp);
+    return NULL;
+  }
+  return resp;
+}
+
+static void audit_head(rc_buf *b, rc_format fmt, const rc_design *frac, const rc_design *full,
+                       double range)
+{
+  if (fmt == RC_FMT_TEXT)
+    rc_buf_printf(b, "Audit of a %zu-run fraction of %zu factors against the full factorial "
+                  "(%zu runs), levels +-%g %%\n", frac->n_runs, frac->n_cols, full->n_runs,
+                  100 * range);
+  else if (fmt == RC_FMT_CSV)
+    csv_header(b);
+  else
+    rc_buf_printf(b, "{\"fraction_runs\": %zu, \"full_runs\": %zu, \"audits\": [",
+                  frac->n_runs, full->n_runs);
+}
+
+/* The audit of each selected response at each speed, in the format asked for. */
+static int audit_emit(const audit_opts *o, rc_format fmt, const int *sel, size_t n_sel,
+                      const rc_design *frac, const rc_design *full, const double *resp)
+{
+  const rc_cli_model *m = o->m;
+  rc_doe_options fit_opt;
+  rc_cli_analysis_fit_options(&o->an, &fit_opt);
+  double *y = malloc(full->n_runs * sizeof *y);
+  rc_buf b;
+  rc_buf_init(&b);
+  int rc = y ? RC_EXIT_OK : RC_EXIT_FAILURE;
+  if (!y)
+    rc_error("doe audit: out of memory");
+  audit_head(&b, fmt, frac, full, m->range);
+  for (size_t j = 0, first = 1; rc == RC_EXIT_OK && j < n_sel; ++j)
+    for (size_t k = 0; rc == RC_EXIT_OK && k < m->n_speeds; ++k, first = 0) {
+      for (size_t r = 0; r < full->n_runs; ++r)
+        y[r] = rc_study_at(resp, m->n_speeds, r, k)[sel[j]];
+      rc_audit a;
+      const rc_status st = rc_audit_run(frac, y, &fit_opt, &a);
+      const char *name = rc_response_names[sel[j]];
+      if (st != RC_OK) {
+        rc_error("doe audit: %s @ %g km/h: %s", name, m->speeds[k],
+                 st == RC_ERR_RANGE ? "the analysis is not possible for this design "
+                                      "(no error df and no Lenth PSE)"
+                                    : rc_strerror(st));
+        rc = st == RC_ERR_RANGE ? RC_EXIT_USAGE : RC_EXIT_FAILURE;
+      } else if (fmt == RC_FMT_TEXT)
+        text_audit(&b, &a, frac, name, rc_response_units[sel[j]], m->speeds[k]);
+      else if (fmt == RC_FMT_CSV)
+        csv_audit(&b, &a, frac, name, m->speeds[k]);
+      else
+        json_audit(&b, &a, frac, name, m->speeds[k], (int)first);
+    }
+  if (fmt == RC_FMT_JSON)
+    rc_buf_printf(&b, "]}\n");
+  if (rc == RC_EXIT_OK && rc_io_emit(&b, o->out) != 0)
+    rc = RC_EXIT_FAILURE;
+  rc_buf_free(&b);
+  free(y);
+  return rc;
+}
+
 int rc_cmd_doe_audit(int argc, char **argv)
 {
   rc_cli_model m;
@@ -293,112 +428,19 @@ int rc_cmd_doe_audit(int argc, char **argv)
   m.max_speeds = RC_MAX_SPEEDS;
   audit_opts o = {.m = &m, .an = {.alpha = 0.05}};
   rc_format fmt = RC_FMT_TEXT;
-  const char *const help[] = {usage, rc_cli_design_help, rc_cli_model_help, NULL};
-  int status = rc_cli_parse(argc, argv, help, &fmt, take_option, &o);
-  if (status != RC_CLI_CONTINUE)
-    return status;
-  if (!o.speeds_given) {
-    static const double paper_speeds[] = {30, 60, 90};   /* the paper's, as doe */
-    m.n_speeds = 3;
-    memcpy(m.speeds, paper_speeds, sizeof paper_speeds);
-    m.cond.speed_kmh = m.speeds[0];
-  }
-  int sel[RC_N_RESPONSES] = {RC_RESP_SEAT, RC_RESP_RAIL};
-  size_t n_sel = 2;
-  if (rc_cli_model_finish(&m) != RC_EXIT_OK)
-    return RC_EXIT_USAGE;
-  if (o.an.responses && rc_cli_responses_select(o.an.responses, rc_response_names,
-                                                RC_N_RESPONSES, sel, &n_sel, "",
-                                                rc_response_list()))
-    return RC_EXIT_USAGE;
-  if (o.an.interactions) {
-    rc_error("doe audit: --interactions: the audit compares main-effects analyses");
-    return RC_EXIT_USAGE;
-  }
-  rc_doe_options fit_opt;
-  rc_cli_analysis_fit_options(&o.an, &fit_opt);
-  rc_design *frac = rc_cli_design_build(&o.design);
-  if (!frac)
-    return RC_EXIT_USAGE;
-  if (check_fraction(frac)) {
-    rc_design_free(frac);
-    return RC_EXIT_USAGE;
-  }
-  const char *names[RC_AUDIT_MAX_COLS];
-  for (size_t c = 0; c < frac->n_cols; ++c)
-    names[c] = frac->name[c];
-  rc_design *full = NULL;
-  double *resp = NULL, *y = NULL;
-  rc_buf b = {0};
-  int rc = RC_EXIT_FAILURE;
-  if (rc_design_full(names, frac->n_cols, &full, NULL) != RC_OK) {
-    rc_error("doe audit: out of memory");
-    goto done;
-  }
-  size_t per_row = m.n_speeds * RC_N_RESPONSES;
-  resp = malloc(full->n_runs * per_row * sizeof *resp);
-  y = malloc(full->n_runs * sizeof *y);
-  if (!resp || !y) {
-    rc_error("doe audit: out of memory");
-    goto done;
-  }
-  rc_study s;
-  rc_study_init(&s, &m.base, m.speeds, m.n_speeds);
-  s.range = m.range;
-  s.cond = m.cond;
-  s.threads = o.threads;
-  rc_io_progress ps;
-  rc_io_progress_begin(&ps, "ridecomfort doe audit", "full-factorial runs");
-  s.progress = rc_io_progress_fn;
-  s.progress_ctx = &ps;
-  size_t bad_row = 0;
-  rc_status st = rc_study_run(full, &s, resp, &bad_row);
-  rc_io_progress_end(&ps);
-  if (st != RC_OK) {
-    rc_error("doe audit: full factorial run %zu: %s", bad_row + 1, rc_strerror(st));
-    goto done;
-  }
-  if (fmt == RC_FMT_TEXT)
-    rc_buf_printf(&b, "Audit of a %zu-run fraction of %zu factors against the full factorial "
-                  "(%zu runs), levels +-%g %%\n", frac->n_runs, frac->n_cols, full->n_runs,
-                  100 * m.range);
-  else if (fmt == RC_FMT_CSV)
-    csv_header(&b);
-  else
-    rc_buf_printf(&b, "{\"fraction_runs\": %zu, \"full_runs\": %zu, \"audits\": [", frac->n_runs,
-                  full->n_runs);
-  int first = 1;
-  for (size_t j = 0; j < n_sel; ++j)
-    for (size_t k = 0; k < m.n_speeds; ++k) {
-      for (size_t r = 0; r < full->n_runs; ++r)
-        y[r] = rc_study_at(resp, m.n_speeds, r, k)[sel[j]];
-      rc_audit a;
-      st = rc_audit_run(frac, y, &fit_opt, &a);
-      const char *name = rc_response_names[sel[j]];
-      if (st != RC_OK) {
-        rc_error("doe audit: %s @ %g km/h: %s", name, m.speeds[k],
-                 st == RC_ERR_RANGE ? "the analysis is not possible for this design "
-                                      "(no error df and no Lenth PSE)"
-                                    : rc_strerror(st));
-        rc = st == RC_ERR_RANGE ? RC_EXIT_USAGE : RC_EXIT_FAILURE;
-        goto done;
-      }
-      if (fmt == RC_FMT_TEXT)
-        text_audit(&b, &a, frac, name, rc_response_units[sel[j]], m.speeds[k]);
-      else if (fmt == RC_FMT_CSV)
-        csv_audit(&b, &a, frac, name, m.speeds[k]);
-      else
-        json_audit(&b, &a, frac, name, m.speeds[k], first);
-      first = 0;
-    }
-  if (fmt == RC_FMT_JSON)
-    rc_buf_printf(&b, "]}\n");
-  if (rc_io_emit(&b, o.out) == 0)
-    rc = RC_EXIT_OK;
-done:
-  rc_buf_free(&b);
+  int sel[RC_N_RESPONSES];
+  size_t n_sel;
+  int rc = audit_parse(argc, argv, &o, &fmt, sel, &n_sel);
+  if (rc != RC_CLI_CONTINUE)
+    return rc;
+  rc_design *frac = NULL, *full = NULL;
+  double *resp = NULL;
+  rc = audit_designs(&o, &frac, &full);
+  if (rc == RC_EXIT_OK && !(resp = audit_run_full(&o, full)))
+    rc = RC_EXIT_FAILURE;
+  if (rc == RC_EXIT_OK)
+    rc = audit_emit(&o, fmt, sel, n_sel, frac, full, resp);
   free(resp);
-  free(y);
   rc_design_free(full);
   rc_design_free(frac);
   return rc;
