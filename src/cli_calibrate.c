@@ -341,12 +341,13 @@ static int explained(const calibrate_options *o, const rc_cal_result *r)
   return 10 / log(10) * r->misfit_after <= o->max_misfit_db;
 }
 
-static void print_report(FILE *out, const calibrate_options *o, const rc_cal_problem *pb,
-                         const rc_cal_data *data, const rc_cal_result *r,
-                         const rc_params *start)
+/* 10 log10(x) per natural-log unit: misfits are r.m.s. of ln(model/measured). */
+#define DB_PER_NEPER (10 / log(10))
+
+/* What was fitted to what, and how the fit went. */
+static void report_head(FILE *out, const calibrate_options *o, const rc_cal_problem *pb,
+                        const rc_cal_data *data, const rc_cal_result *r, int good)
 {
-  const double dB = 10 / log(10);
-  const int good = explained(o, r);
   fprintf(out, "calibrate: %s against %s, %zu points in %g-%g Hz, log PSD\n",
           rc_output_names[pb->output], o->measured ? o->measured : o->measured_psd,
           r->n_points, pb->f_lo, pb->f_hi);
@@ -366,75 +367,101 @@ static void print_report(FILE *out, const calibrate_options *o, const rc_cal_pro
           r->converged ? "converged" : "NOT converged (raise --max-iter)",
           good ? "" : ", but the model does not explain the data (see the verdict)");
   fprintf(out, "misfit, r.m.s. of 10 log10(model/measured): %.3f dB before, %.3f dB after\n",
-          dB * r->misfit_before, dB * r->misfit_after);
-  fprintf(out, "\n%-6s %-14s %14s %14s %9s %9s  %s\n", "free", "parameters", "start",
-          "calibrated", "change", "1-sigma", "note");
-  for (size_t j = 0; j < pb->n_free; ++j) {
-    const rc_cal_item *it = &pb->free[j];
-    char members[64] = "";
-    size_t used = 0;
-    for (size_t m = 0; m < it->n && used < sizeof members; ++m)
-      used += (size_t)snprintf(members + used, sizeof members - used, "%s%s", m ? " " : "",
-                               rc_param_table[it->index[m]].name);
-    double v0 = rc_params_get(start, it->index[0]), v1 = rc_params_get(&r->fitted, it->index[0]);
-    char unc[32];
-    if (isinf(r->uncertainty[j]))
-      snprintf(unc, sizeof unc, "inf");
-    else
-      snprintf(unc, sizeof unc, "%.3f %%", 100 * r->uncertainty[j]);
-    const char *note = r->at_bound[j] > 0   ? "at upper bound"
-                       : r->at_bound[j] < 0 ? "at lower bound"
-                                            : "";
-    /* an undetermined item is held at its start (rc_cal_result), never on a bound */
-    double change = 100 * (r->scale[j] - 1);
-    if (fabs(change) < 5e-4)
-      change = 0;   /* no "-0.000 %" */
-    char line[256];
-    int len = snprintf(line, sizeof line, "%-6s %-14s %14.6g %14.6g %+8.3f %% %9s  %s%s%s",
-                       it->name, members, v0, v1, change, unc, note,
-                       *note && r->undetermined[j] ? "; " : "",
-                       r->undetermined[j] ? "UNDETERMINED, held at start" : "");
-    while (len > 0 && (size_t)len < sizeof line && line[len - 1] == ' ')
-      line[--len] = '\0';
-    fprintf(out, "%s\n", line);
-  }
-  size_t p = pb->n_free;
-  fprintf(out, "\ncondition of the fit: %.3g (singular values of d ln PSD / d ln scale:",
-          r->condition);
-  for (size_t i = 0; i < p; ++i)
-    fprintf(out, " %.3g", r->singular[i]);
-  fprintf(out, ")\nresidual scatter: %.3f dB r.m.s.\n", dB * r->residual_sd);
-  size_t held = p - r->n_fitted;
-  if (held) {
-    const char *them = held > 1 ? "them" : "it";
-    fprintf(out, "undetermined:");
-    for (size_t j = 0; j < p; ++j)
-      if (r->undetermined[j])
-        fprintf(out, " %s", pb->free[j].name);
-    fprintf(out, " -- the data cannot place %s within +-%g %% (1-sigma wider than the bound, "
-            "or no sensitivity): %s at %s start value%s, ", them, o->bound_pct,
-            held > 1 ? "held" : "it is held", held > 1 ? "their" : "its", held > 1 ? "s" : "");
-    if (r->n_fitted)
-      fprintf(out, "the others fitted again with %s held", them);
-    else
-      fprintf(out, "nothing fitted: the calibrated vehicle is the start");
-    fprintf(out, "; drop %s from --free or free a combination instead.\n", them);
-    /* the weakest direction names what the data do not see */
-    fprintf(out, "weakest direction (singular value %.3g):", r->singular[p - 1]);
-    for (size_t j = 0; j < p; ++j)
-      if (fabs(r->direction[j + (p - 1) * p]) >= 0.1)
-        fprintf(out, " %+.2f %s", r->direction[j + (p - 1) * p], pb->free[j].name);
-    fprintf(out, "\n");
-  }
+          DB_PER_NEPER * r->misfit_before, DB_PER_NEPER * r->misfit_after);
+}
+
+/* One free item's row: its members, start and calibrated values, change, 1-sigma. */
+static void report_item(FILE *out, const rc_cal_problem *pb, const rc_cal_result *r,
+                        const rc_params *start, size_t j)
+{
+  const rc_cal_item *it = &pb->free[j];
+  char members[64] = "";
+  size_t used = 0;
+  for (size_t m = 0; m < it->n && used < sizeof members; ++m)
+    used += (size_t)snprintf(members + used, sizeof members - used, "%s%s", m ? " " : "",
+                             rc_param_table[it->index[m]].name);
+  double v0 = rc_params_get(start, it->index[0]), v1 = rc_params_get(&r->fitted, it->index[0]);
+  char unc[32];
+  if (isinf(r->uncertainty[j]))
+    snprintf(unc, sizeof unc, "inf");
+  else
+    snprintf(unc, sizeof unc, "%.3f %%", 100 * r->uncertainty[j]);
+  const char *note = r->at_bound[j] > 0   ? "at upper bound"
+                     : r->at_bound[j] < 0 ? "at lower bound"
+                                          : "";
+  /* an undetermined item is held at its start (rc_cal_result), never on a bound */
+  double change = 100 * (r->scale[j] - 1);
+  if (fabs(change) < 5e-4)
+    change = 0;   /* no "-0.000 %" */
+  char line[256];
+  int len = snprintf(line, sizeof line, "%-6s %-14s %14.6g %14.6g %+8.3f %% %9s  %s%s%s",
+                     it->name, members, v0, v1, change, unc, note,
+                     *note && r->undetermined[j] ? "; " : "",
+                     r->undetermined[j] ? "UNDETERMINED, held at start" : "");
+  while (len > 0 && (size_t)len < sizeof line && line[len - 1] == ' ')
+    line[--len] = '\0';
+  fprintf(out, "%s\n", line);
+}
+
+/* What the data cannot place: the items held, and the weakest direction. */
+static void report_undetermined(FILE *out, const calibrate_options *o, const rc_cal_problem *pb,
+                                const rc_cal_result *r)
+{
+  const size_t p = pb->n_free, held = p - r->n_fitted;
+  if (!held)
+    return;
+  const char *them = held > 1 ? "them" : "it";
+  fprintf(out, "undetermined:");
+  for (size_t j = 0; j < p; ++j)
+    if (r->undetermined[j])
+      fprintf(out, " %s", pb->free[j].name);
+  fprintf(out, " -- the data cannot place %s within +-%g %% (1-sigma wider than the bound, "
+          "or no sensitivity): %s at %s start value%s, ", them, o->bound_pct,
+          held > 1 ? "held" : "it is held", held > 1 ? "their" : "its", held > 1 ? "s" : "");
+  if (r->n_fitted)
+    fprintf(out, "the others fitted again with %s held", them);
+  else
+    fprintf(out, "nothing fitted: the calibrated vehicle is the start");
+  fprintf(out, "; drop %s from --free or free a combination instead.\n", them);
+  /* the weakest direction names what the data do not see */
+  fprintf(out, "weakest direction (singular value %.3g):", r->singular[p - 1]);
+  for (size_t j = 0; j < p; ++j)
+    if (fabs(r->direction[j + (p - 1) * p]) >= 0.1)
+      fprintf(out, " %+.2f %s", r->direction[j + (p - 1) * p], pb->free[j].name);
+  fprintf(out, "\n");
+}
+
+static void report_verdict(FILE *out, const calibrate_options *o, const rc_cal_result *r,
+                           int good)
+{
   if (good)
     fprintf(out, "verdict: the model explains the data: %.3f dB r.m.s. after the fit, within "
-            "--max-misfit %g dB\n", dB * r->misfit_after, o->max_misfit_db);
+            "--max-misfit %g dB\n", DB_PER_NEPER * r->misfit_after, o->max_misfit_db);
   else
     fprintf(out, "verdict: THE MODEL DOES NOT EXPLAIN THE DATA: %.3f dB r.m.s. after the fit "
-            "(%.3f before), above --max-misfit %g dB%s%s%s\n", dB * r->misfit_after,
-            dB * r->misfit_before, o->max_misfit_db, o->out_path ? "; " : "",
+            "(%.3f before), above --max-misfit %g dB%s%s%s\n", DB_PER_NEPER * r->misfit_after,
+            DB_PER_NEPER * r->misfit_before, o->max_misfit_db, o->out_path ? "; " : "",
             o->out_path ? (strcmp(o->out_path, "-") ? o->out_path : "standard output") : "",
             o->out_path ? " not written" : "");
+}
+
+static void print_report(FILE *out, const calibrate_options *o, const rc_cal_problem *pb,
+                         const rc_cal_data *data, const rc_cal_result *r,
+                         const rc_params *start)
+{
+  const int good = explained(o, r);
+  report_head(out, o, pb, data, r, good);
+  fprintf(out, "\n%-6s %-14s %14s %14s %9s %9s  %s\n", "free", "parameters", "start",
+          "calibrated", "change", "1-sigma", "note");
+  for (size_t j = 0; j < pb->n_free; ++j)
+    report_item(out, pb, r, start, j);
+  fprintf(out, "\ncondition of the fit: %.3g (singular values of d ln PSD / d ln scale:",
+          r->condition);
+  for (size_t i = 0; i < pb->n_free; ++i)
+    fprintf(out, " %.3g", r->singular[i]);
+  fprintf(out, ")\nresidual scatter: %.3f dB r.m.s.\n", DB_PER_NEPER * r->residual_sd);
+  report_undetermined(out, o, pb, r);
+  report_verdict(out, o, r, good);
 }
 
 static int write_params(const char *path, const calibrate_options *o, const rc_cal_problem *pb,
