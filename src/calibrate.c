@@ -106,6 +106,94 @@ static size_t decimation(double rate, size_t nseg, double f_max)
   return d;
 }
 
+/* A measured record: the model simulates the sweep decimated, and the measurement's
+ * PSD goes through the same Welch estimator. *max_points: its bins. */
+static rc_status ctx_init_record(cal_ctx *c, const rc_cal_problem *pb, const rc_cal_data *data,
+                                 size_t *max_points)
+{
+  const size_t nseg = data->nseg;
+  if (!is_pow2(nseg) || !(data->rate_hz > 0) || !isfinite(data->rate_hz))
+    return RC_ERR_RANGE;
+  const size_t n_sweep = rc_sweep_samples(&pb->sweep, data->rate_hz);
+  if (data->n < n_sweep)
+    return RC_ERR_RANGE;
+  const size_t K = rc_welch_segments(nseg, n_sweep);
+  if (K == 0)
+    return RC_ERR_RANGE;
+  c->n_use = (K - 1) * (nseg / 4) + nseg;
+  c->decim = decimation(data->rate_hz, nseg, fmax(pb->sweep.f0, pb->sweep.f1));
+  c->n_model = c->n_use / c->decim;
+  const double rate = data->rate_hz / (double)c->decim;
+  c->sub = rc_fourposter_substeps(&pb->sweep, rate, pb->tol);
+  const size_t n_nodes = rc_fourposter_nodes(c->n_model, c->sub);
+  c->welch = rc_welch_alloc(nseg);
+  c->y = malloc(c->n_use * sizeof *c->y);
+  c->P = malloc((nseg / 2 + 1) * sizeof *c->P);
+  c->nodes = malloc(3 * n_nodes * sizeof *c->nodes);
+  if (!c->welch || !c->y || !c->P || !c->nodes)
+    return RC_ERR_NOMEM;
+  rc_status st = rc_fourposter_input(&pb->sweep, rate, c->n_model, c->sub, c->nodes);
+  if (st != RC_OK)
+    return st;
+  st = rc_welch_psd(c->welch, data->x, c->n_use, data->rate_hz, c->P);
+  *max_points = nseg / 2 + 1;
+  return st;
+}
+
+/* A measured PSD: its points, and the record length its Welch segments imply. */
+static rc_status ctx_init_psd(cal_ctx *c, const rc_cal_problem *pb, const rc_cal_data *data,
+                              size_t *max_points)
+{
+  if (!data->f || !data->psd || data->nf == 0)
+    return RC_ERR_RANGE;
+  if (data->nseg > 0) {
+    if (!(data->rate_hz > 0) || !isfinite(data->rate_hz))
+      return RC_ERR_RANGE;
+    c->n_record = rc_sweep_samples(&pb->sweep, data->rate_hz);
+    if (rc_welch_segments(data->nseg, c->n_record) == 0)
+      return RC_ERR_RANGE;
+  }
+  *max_points = data->nf;
+  return RC_OK;
+}
+
+/* The bins fitted: inside [f_lo, f_hi], a positive PSD, and with a Welch record only
+ * those the estimator weighs at least half fully. */
+static rc_status ctx_select_bins(cal_ctx *c, const rc_cal_problem *pb, const rc_cal_data *data,
+                                 size_t max_points)
+{
+  c->bin = malloc(max_points * sizeof *c->bin);
+  c->f = malloc(max_points * sizeof *c->f);
+  c->ln_meas = malloc(max_points * sizeof *c->ln_meas);
+  c->r_last = malloc(max_points * sizeof *c->r_last);
+  if (!c->bin || !c->f || !c->ln_meas || !c->r_last)
+    return RC_ERR_NOMEM;
+  const rc_sweep *sw = &pb->sweep;
+  const double sweep_lo = fmin(sw->f0, sw->f1), sweep_hi = fmax(sw->f0, sw->f1);
+  const size_t n_rec = data->x ? c->n_use : c->n_record;
+  const int welch = data->nseg > 0;
+  const double interior =
+      welch ? rc_welch_time_weight(data->nseg, n_rec, data->rate_hz, 0.5 * sw->duration) : 0;
+  for (size_t k = 0; k < max_points; ++k) {
+    const double f = data->x ? (double)k * data->rate_hz / (double)data->nseg : data->f[k];
+    const double P = data->x ? c->P[k] : data->psd[k];
+    if (!(f >= pb->f_lo && f <= pb->f_hi && P > 0 && isfinite(P)))
+      continue;
+    /* A record's Welch PSD sees the sweep's ends with little or no weight (the first and
+     * last segments taper, trailing samples are dropped): there the measurement is noise
+     * the model does not have. */
+    if (welch && !(f >= sweep_lo && f <= sweep_hi &&
+                   rc_welch_time_weight(data->nseg, n_rec, data->rate_hz,
+                                        rc_sweep_time(sw, f)) >= 0.5 * interior))
+      continue;
+    c->bin[c->n_points] = k;
+    c->f[c->n_points] = f;
+    c->ln_meas[c->n_points] = log(P);
+    ++c->n_points;
+  }
+  return c->n_points ? RC_OK : RC_ERR_RANGE;
+}
+
 static rc_status ctx_init(cal_ctx *c, const rc_params *start, const rc_cal_problem *pb,
                           const rc_cal_data *data)
 {
@@ -122,88 +210,16 @@ static rc_status ctx_init(cal_ctx *c, const rc_params *start, const rc_cal_probl
   c->fp = rc_fourposter_alloc();
   if (!c->fp)
     return RC_ERR_NOMEM;
-  size_t max_points;
-  if (data->x) {
-    size_t nseg = data->nseg;
-    if (!is_pow2(nseg) || !(data->rate_hz > 0) || !isfinite(data->rate_hz))
-      return RC_ERR_RANGE;
-    size_t n_sweep = rc_sweep_samples(&pb->sweep, data->rate_hz);
-    if (data->n < n_sweep)
-      return RC_ERR_RANGE;
-    size_t K = rc_welch_segments(nseg, n_sweep);
-    if (K == 0)
-      return RC_ERR_RANGE;
-    c->n_use = (K - 1) * (nseg / 4) + nseg;
-    c->decim = decimation(data->rate_hz, nseg, fmax(pb->sweep.f0, pb->sweep.f1));
-    c->n_model = c->n_use / c->decim;
-    double rate = data->rate_hz / (double)c->decim;
-    c->sub = rc_fourposter_substeps(&pb->sweep, rate, pb->tol);
-    size_t n_nodes = rc_fourposter_nodes(c->n_model, c->sub);
-    c->welch = rc_welch_alloc(nseg);
-    c->y = malloc(c->n_use * sizeof *c->y);
-    c->P = malloc((nseg / 2 + 1) * sizeof *c->P);
-    c->nodes = malloc(3 * n_nodes * sizeof *c->nodes);
-    if (!c->welch || !c->y || !c->P || !c->nodes)
-      return RC_ERR_NOMEM;
-    st = rc_fourposter_input(&pb->sweep, rate, c->n_model, c->sub, c->nodes);
-    if (st != RC_OK)
-      return st;
-    /* the measured PSD, through the same estimator */
-    st = rc_welch_psd(c->welch, data->x, c->n_use, data->rate_hz, c->P);
-    if (st != RC_OK)
-      return st;
-    max_points = nseg / 2 + 1;
-  } else {
-    if (!data->f || !data->psd || data->nf == 0)
-      return RC_ERR_RANGE;
-    if (data->nseg > 0) {
-      if (!(data->rate_hz > 0) || !isfinite(data->rate_hz))
-        return RC_ERR_RANGE;
-      c->n_record = rc_sweep_samples(&pb->sweep, data->rate_hz);
-      if (rc_welch_segments(data->nseg, c->n_record) == 0)
-        return RC_ERR_RANGE;
-    }
-    max_points = data->nf;
-  }
-  c->bin = malloc(max_points * sizeof *c->bin);
-  c->f = malloc(max_points * sizeof *c->f);
-  c->ln_meas = malloc(max_points * sizeof *c->ln_meas);
-  c->r_last = malloc(max_points * sizeof *c->r_last);
-  if (!c->bin || !c->f || !c->ln_meas || !c->r_last)
-    return RC_ERR_NOMEM;
-  const rc_sweep *sw = &pb->sweep;
-  double sweep_lo = fmin(sw->f0, sw->f1), sweep_hi = fmax(sw->f0, sw->f1), interior = 0;
-  size_t n_rec = data->x ? c->n_use : c->n_record;
-  int welch = data->nseg > 0;
-  if (welch)
-    interior = rc_welch_time_weight(data->nseg, n_rec, data->rate_hz, 0.5 * sw->duration);
-  for (size_t k = 0; k < max_points; ++k) {
-    double f = data->x ? (double)k * data->rate_hz / (double)data->nseg : data->f[k];
-    double P = data->x ? c->P[k] : data->psd[k];
-    if (!(f >= pb->f_lo && f <= pb->f_hi && P > 0 && isfinite(P)))
-      continue;
-    /* A record's Welch PSD sees the sweep's ends with little or no weight (the first and
-     * last segments taper, trailing samples are dropped): there the measurement is noise
-     * the model does not have. Keep the bins the estimator weighs at least half fully. */
-    if (welch && !(f >= sweep_lo && f <= sweep_hi &&
-                   rc_welch_time_weight(data->nseg, n_rec, data->rate_hz,
-                                        rc_sweep_time(sw, f)) >= 0.5 * interior))
-      continue;
-    c->bin[c->n_points] = k;
-    c->f[c->n_points] = f;
-    c->ln_meas[c->n_points] = log(P);
-    ++c->n_points;
-  }
-  if (c->n_points == 0)
-    return RC_ERR_RANGE;
-  if (data->x) {
-    /* the model side: decimated record, segments nseg/decim */
-    rc_welch_free(c->welch);
-    c->welch = rc_welch_alloc(data->nseg / c->decim);
-    if (!c->welch)
-      return RC_ERR_NOMEM;
-  }
-  return RC_OK;
+  size_t max_points = 0;
+  st = data->x ? ctx_init_record(c, pb, data, &max_points) : ctx_init_psd(c, pb, data, &max_points);
+  if (st == RC_OK)
+    st = ctx_select_bins(c, pb, data, max_points);
+  if (st != RC_OK || !data->x)
+    return st;
+  /* the model side: decimated record, segments nseg/decim */
+  rc_welch_free(c->welch);
+  c->welch = rc_welch_alloc(data->nseg / c->decim);
+  return c->welch ? RC_OK : RC_ERR_NOMEM;
 }
 
 /* ln S_model at the points for parameters p. */
