@@ -16,9 +16,9 @@
 #include "report.h"
 
 #define REPORT_MAX_SPEEDS RC_REPORT_MAX_SPEEDS
-/* The audit's full factorial (8192 runs a speed) is on unless --no-audit:
- * BENCHMARKS.md has the time it adds. */
-#define RC_REPORT_AUDIT_DEFAULT 1
+/* The audit's full factorial (8192 runs a speed) only with --audit: at 3 speeds it
+ * more than doubles the report's CPU time (BENCHMARKS.md), past the 5 s target. */
+#define RC_REPORT_AUDIT_DEFAULT 0
 
 /* What the report wrote, for the progress lines and summary.md's file list. */
 typedef struct {
@@ -211,7 +211,7 @@ typedef struct {
   size_t n;
   const rc_report_levers *levers;
   const rc_provenance *prov;
-  rc_report_audit *audit;   /* NULL: --no-audit */
+  rc_report_audit *audit;   /* NULL: not asked for (--audit) */
   char vehicle[256];
   char prov_line[RC_PROVENANCE_COMMAND_MAX + 256];
 } report_ctx;
@@ -689,8 +689,9 @@ static void emit_trust(report_ctx *r)
     rc_buf_init(&list);
     for (size_t v = 0; v < r->n; ++v)
       rc_buf_printf(&list, "%s%g", v ? "," : "", r->speeds[v]);
-    rc_doc_para(r->doc, "The audit against the full factorial was not run (--no-audit): "
-                "`ridecomfort doe audit --speeds %s` runs it.", list.data ? list.data : "");
+    rc_doc_para(r->doc, "The audit against the full 8192-run factorial was not run: `report "
+                "--audit` adds it here, `ridecomfort doe audit --speeds %s` gives it alone "
+                "(each some seconds more at 3 speeds).", list.data ? list.data : "");
     rc_buf_free(&list);
   }
   char caption[1024];
@@ -779,8 +780,8 @@ static const char report_usage[] =
     "It opens with an executive summary (the ride and its comfort reaction, the three\n"
     "strongest levers run at +-30 % (the --range step), their trade-offs, a\n"
     "recommendation each), then the vehicle, its parameters, the experiment, the\n"
-    "findings, whether the 32-run study can be trusted (doe audit's verdicts for\n"
-    "seat and rail at each speed, and the effects map against speed), the comparison\n"
+    "findings, whether the 32-run study can be trusted (the effects map against\n"
+    "speed; with --audit, doe audit's verdicts for seat and rail), the comparison\n"
     "with the paper and the provenance (version, command line, parameter hash, date;\n"
     "the date is SOURCE_DATE_EPOCH when that is set).\n"
     "Needs gnuplot (Debian package " RC_GNUPLOT_PACKAGE ").\n\n"
@@ -790,9 +791,9 @@ static const char report_usage[] =
     "                         existing DIR must be an empty directory\n"
     "      --force            replace an existing DIR whole (no stale file is left);\n"
     "                         a file or symbolic link named DIR is never replaced\n"
-    "      --no-audit         leave out the audit's full 2^13 factorial (8192 runs a\n"
-    "                         speed, on a thread beside the figures); --audit, the\n"
-    "                         default, puts it back\n"
+    "      --audit            add doe audit's verdicts: the full 2^13 factorial (8192\n"
+    "                         runs a speed) on a thread beside the figures; it\n"
+    "                         doubles the report's time (--no-audit: the default)\n"
     "      --size WxH         every figure's size in pixels\n"
     "      --keep-script      keep each figure's gnuplot script (.gp) beside it\n"
     "      --gnuplot-timeout S  stop gnuplot after S seconds a figure (default 30;\n"

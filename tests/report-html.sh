@@ -10,7 +10,7 @@ cd "$tmp" || exit 1
 command -v gnuplot >/dev/null 2>&1 || { echo "1..0 # SKIP gnuplot not installed (Debian: gnuplot-nox)"; exit 0; }
 command -v python3 >/dev/null 2>&1 || { echo "1..0 # SKIP python3 not installed"; exit 0; }
 
-"$rc" report -o rep --speed 60 --size 400x250 >/dev/null 2>err; status=$?
+"$rc" report -o rep --speed 60 --size 400x250 --audit >/dev/null 2>err; status=$?
 ok $status "report runs"; [ $status -eq 0 ] || sed 's/^/# /' err
 html=rep/report.html
 figures=$(grep -c '<figure id=' $html)

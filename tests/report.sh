@@ -20,7 +20,7 @@ params_hash() { "$rc" params "$@" --dump | awk '!/^#/ && NF {print $1 "=" $3}' |
 
 # ------------------------------------------------------ a report, missing parents
 export SOURCE_DATE_EPOCH=1700000000
-"$rc" report -o deep/er/rep --speed 30,60 --size 320x200 >out 2>err; status=$?
+"$rc" report -o deep/er/rep --speed 30,60 --size 320x200 --audit >out 2>err; status=$?
 ok $status "report into missing parents runs"; [ $status -eq 0 ] || sed 's/^/# /' err
 [ -d deep/er/rep ] && [ -s deep/er/rep/summary.md ] && [ -s deep/er/rep/report.html ]
 ok $? "the missing parents are made, summary.md and report.html written"
@@ -36,7 +36,7 @@ else
 fi
 version=$("$rc" --version | sed 's/^ridecomfort //')
 grep -qxF -- "- Program: ridecomfort $version" $md; ok $? "provenance: the program's version"
-grep -qxF -- '- Command: `ridecomfort report -o deep/er/rep --speed 30,60 --size 320x200`' $md
+grep -qxF -- '- Command: `ridecomfort report -o deep/er/rep --speed 30,60 --size 320x200 --audit`' $md
 ok $? "provenance: the exact command line"
 if command -v sha256sum >/dev/null 2>&1; then
   h=$(params_hash)
@@ -156,10 +156,11 @@ sed -n '/^## Can the 32-run study be trusted?/,/^## Where/p' $md | grep -q '^!\[
 ok $? "the effects map is in the section, captioned"
 grep -q '^### The 32-run study' $md && grep -q 'reliable for seat and rail in [0-4] of 4 cases' $md
 ok $? "the executive summary counts the reliable cases"
-"$rc" report -o noaudit --speed 60 --size 320x200 --no-audit --keep-script >/dev/null 2>&1
-grep -qF 'was not run (--no-audit): `ridecomfort doe audit --speeds 60` runs it' noaudit/summary.md &&
-  ! grep -q '^- Verdict: ' noaudit/summary.md && [ -s noaudit/effects-map-seat.png ]
-ok $? "--no-audit: no verdict, the command that gives one, the effects map still drawn"
+"$rc" report -o noaudit --speed 60 --size 320x200 --keep-script >/dev/null 2>&1
+grep -qF 'was not run: `report --audit` adds it here, `ridecomfort doe audit --speeds 60` gives it alone' noaudit/summary.md &&
+  ! grep -q '^- Verdict: ' noaudit/summary.md && ! grep -q '^### The 32-run study' noaudit/summary.md &&
+  [ -s noaudit/effects-map-seat.png ]
+ok $? "without --audit: no verdict, the commands that give one, the effects map still drawn"
 grep -q "title 'Main effects of the seat r.m.s." noaudit/effects-map-seat.gp &&
   grep -q 'with image' noaudit/effects-map-seat.gp
 ok $? "effects-map-seat.png is plot effects-map's heat map of the seat"
