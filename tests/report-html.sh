@@ -122,6 +122,16 @@ def rows_of(path):
                 line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
         out.append(bytes(line)); prev = line
     return w, h, bpp, out
+# The row ranges where screenshots a and b (rows_of's rows) differ: the figures.
+def figure_areas(a, b):
+    areas = []
+    for y, (ra, rb) in enumerate(zip(a, b)):
+        if ra != rb:
+            if areas and y - areas[-1][1] <= 8:
+                areas[-1][1] = y
+            else:
+                areas.append([y, y])
+    return areas
 EOF
 shot="--force-device-scale-factor=0.5 --window-size=760,14000"
 browse page.html $shot --screenshot="$tmp/page.png"; st1=$?
@@ -141,17 +151,11 @@ EOF
 py_check "every figure is drawn, each area non-uniform" page.png blank.png "$figures" <<'EOF'
 import sys
 sys.path.insert(0, ".")
-from pngrows import rows_of
+from pngrows import rows_of, figure_areas
 _, _, bpp, a = rows_of(sys.argv[1])
 _, _, _, b = rows_of(sys.argv[2])
 want = int(sys.argv[3])
-areas = []
-for y, (ra, rb) in enumerate(zip(a, b)):
-    if ra != rb:
-        if areas and y - areas[-1][1] <= 8:
-            areas[-1][1] = y
-        else:
-            areas.append([y, y])
+areas = figure_areas(a, b)
 print("figure areas (rows at half scale):", areas)
 assert len(areas) == want, "%d figure areas, want %d" % (len(areas), want)
 for top, bottom in areas:
@@ -166,18 +170,12 @@ EOF
 py_check "the effects map is drawn where its figure is, a heat map of reds and blues" page.png blank.png $html <<'EOF'
 import re, sys
 sys.path.insert(0, ".")
-from pngrows import rows_of
+from pngrows import rows_of, figure_areas
 _, _, bpp, a = rows_of(sys.argv[1])
 _, _, _, b = rows_of(sys.argv[2])
 ids = re.findall(r'<figure id="([^"]*)">', open(sys.argv[3]).read())
 k = ids.index("effects-map-seat.png")
-areas = []
-for y, (ra, rb) in enumerate(zip(a, b)):
-    if ra != rb:
-        if areas and y - areas[-1][1] <= 8:
-            areas[-1][1] = y
-        else:
-            areas.append([y, y])
+areas = figure_areas(a, b)
 top, bottom = areas[k]
 px = [ra[x:x + 3] for ra, rb in zip(a[top:bottom + 1], b[top:bottom + 1])
       for x in range(0, len(ra), bpp) if ra[x:x + 3] != rb[x:x + 3]]   # the figure's own
