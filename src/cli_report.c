@@ -4,6 +4,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -875,10 +876,15 @@ static int report_run(rc_fig_opts *o, rc_fig_engine *e, rc_io_outdir *od, const 
   }
   if (rc == RC_EXIT_OK)
     rc = report_figures(&log, e, o, st, speeds, n);
-  size_t bad_run = 0;
-  if (rc == RC_EXIT_OK && audit && (s = rc_report_audit_wait(audit, &bad_run)) != RC_OK)
-    rc = (rc_error("report: the audit's full factorial failed at run %zu: %s", bad_run + 1,
-                   rc_strerror(s)), RC_EXIT_FAILURE);
+  size_t bad_run = SIZE_MAX;
+  if (rc == RC_EXIT_OK && audit && (s = rc_report_audit_wait(audit, &bad_run)) != RC_OK) {
+    if (bad_run != SIZE_MAX)
+      rc_error("report: the audit's full factorial failed at run %zu: %s", bad_run + 1,
+               rc_strerror(s));
+    else
+      rc_error("report: the audit failed: %s", rc_strerror(s));
+    rc = RC_EXIT_FAILURE;
+  }
   if (rc == RC_EXIT_OK)
     rc = report_document(&log, r);
   if (rc == RC_EXIT_OK)

@@ -71,7 +71,8 @@ rc_status rc_report_breakdown_emit(rc_doc *doc, const rc_report_run *r, rc_eval 
 typedef struct rc_report_audit rc_report_audit;
 rc_report_audit *rc_report_audit_start(const rc_params *center, const rc_conditions *c,
                                        double range, const double *speeds, size_t n);
-/* RC_OK, or the audit's failure (the full factorial's run in *failed_run). */
+/* RC_OK, or the audit's failure: *failed_run is the full factorial's row that
+ * failed, SIZE_MAX when the run was not the cause. */
 rc_status rc_report_audit_wait(rc_report_audit *j, size_t *failed_run);
 void rc_report_audit_free(rc_report_audit *j);   /* waits first; NULL: no-op */
 /* How many (response, speed) audits there are; *reliable of them say reliable. */

@@ -9,6 +9,7 @@
 #include <math.h>
 #include <pthread.h>
 #include <signal.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -27,7 +28,7 @@ struct rc_report_audit {
   size_t n;
   rc_design *frac, *full;
   rc_status status;
-  size_t failed_run;
+  size_t failed_run;   /* the full factorial's row that failed; SIZE_MAX: none */
   rc_audit audit[RC_REPORT_AUDIT_RESPONSES][RC_REPORT_MAX_SPEEDS];
 };
 
@@ -51,8 +52,8 @@ static rc_status audit_all(rc_report_audit *j)
   rc_study_init(&s, &j->center, j->speeds, j->n);
   s.cond = j->cond;
   s.range = j->range;
-  if (st == RC_OK)
-    st = rc_study_run(j->full, &s, resp, &j->failed_run);
+  if (st == RC_OK && (st = rc_study_run(j->full, &s, resp, &j->failed_run)) == RC_OK)
+    j->failed_run = SIZE_MAX;   /* a failure after this is the analysis's */
   rc_doe_options opt;
   rc_doe_options_default(&opt);   /* doe audit's: alpha 0.05, least squares */
   for (size_t i = 0; i < RC_REPORT_AUDIT_RESPONSES && st == RC_OK; ++i)
@@ -86,6 +87,7 @@ rc_report_audit *rc_report_audit_start(const rc_params *center, const rc_conditi
   j->range = range;
   memcpy(j->speeds, speeds, n * sizeof *speeds);
   j->n = n;
+  j->failed_run = SIZE_MAX;
   /* the stop signals stay with the main thread, which waits for gnuplot in ppoll
    * with them open (gnuplot.c): the audit's thread starts with them blocked */
   sigset_t block, old;
