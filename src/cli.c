@@ -469,7 +469,7 @@ static int load_file(rc_cli_model *m, const char *path)
     return -1;
   }
   rc_parse_error err;
-  rc_status s = rc_params_parse_limits(text, length, &m->base, &m->limits, &err);
+  rc_status s = rc_params_parse_named(text, length, &m->base, &m->limits, m->name, &err);
   free(text);
   if (s == RC_OK)
     return 0;
@@ -573,9 +573,19 @@ int rc_cli_model_finish(rc_cli_model *m)
 
 void rc_cli_params_text(rc_buf *b, const rc_params *p)
 {
+  rc_cli_params_text_named(b, p, NULL);
+}
+
+void rc_cli_params_text_named(rc_buf *b, const rc_params *p, const char *name)
+{
   char num[RC_NUM_SIZE];
   rc_buf_printf(b, "# ridecomfort %s parameter file (ridecomfort-params(5)); SI units\n",
                 PACKAGE_VERSION);
+  if (name && *name) {
+    char value[2 * RC_NAME_MAX + 3];
+    rc_params_name_value(name, value);
+    rc_buf_printf(b, "name  = %s\n", value);
+  }
   for (size_t i = 0; i < RC_N_PARAMS; ++i) {
     const rc_param_info *pi = &rc_param_table[i];
     rc_buf_printf(b, "%-5s = %-22s # %s, %s\n", pi->name, rc_num(num, rc_params_get(p, i)),

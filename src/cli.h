@@ -29,6 +29,7 @@ typedef struct {
   double range;            /* DOE level range, --range, default 0.3 */
   rc_limits limits;        /* working-space and road-holding limits (files, --set) */
   double iri;              /* --iri, m/km; 0 when not given (then gd0 is from it) */
+  char name[RC_NAME_MAX + 1];   /* the files' `name =` (the last file's that has one), or "" */
   /* raw options, resolved by rc_cli_model_finish */
   const char *files[RC_MAX_FILES];
   size_t n_files;
@@ -57,6 +58,8 @@ extern const char rc_cli_vehicle_help[];
 /* A complete parameter file of p (ridecomfort-params(5)), as 'params --dump'
  * prints it: every value in the shortest text that reads back exactly. */
 void rc_cli_params_text(rc_buf *b, const rc_params *p);
+/* The same, with the vehicle's `name =` line first when name is not NULL or "". */
+void rc_cli_params_text_named(rc_buf *b, const rc_params *p, const char *name);
 
 /* Option value helper: for "--name=value" or "--name value" at argv[*i]; returns the
  * value (advancing *i when it was the next argument) or NULL when argv[*i] is not

@@ -726,7 +726,7 @@ int rc_cmd_params(int argc, char **argv)
   if (o.dump) {
     rc_buf b;
     rc_buf_init(&b);
-    rc_cli_params_text(&b, &m.params);
+    rc_cli_params_text_named(&b, &m.params, m.name);
     if (b.data)
       fputs(b.data, stdout);
     const int failed = b.failed;

@@ -227,12 +227,9 @@ const char *rc_fig_road_words(rc_fig_canvas *cv, const rc_cli_model *m)
   return rc_fig_text(cv, "road G_d(n_0) = %.3g × 10^{-6} m³", m->cond.gd0 * 1e6);
 }
 
-/* The last part of a path, cut to RC_FIG_VEHICLE_CHARS characters (whole UTF-8
- * sequences) with "…". */
-static void short_file_name(char *buf, size_t size, const char *path)
+/* Text cut to RC_FIG_VEHICLE_CHARS characters (whole UTF-8 sequences) with "…". */
+static void cut_text(char *buf, size_t size, const char *name)
 {
-  const char *slash = strrchr(path, '/');
-  const char *name = slash && slash[1] ? slash + 1 : path;
   size_t n = 0, chars = 0;
   while (name[n] && chars < RC_FIG_VEHICLE_CHARS)
     if (((unsigned char)name[++n] & 0xc0) != 0x80)
@@ -240,10 +237,19 @@ static void short_file_name(char *buf, size_t size, const char *path)
   snprintf(buf, size, "%.*s%s", (int)n, name, name[n] ? "…" : "");
 }
 
+/* The last part of a path, cut by cut_text. */
+static void short_file_name(char *buf, size_t size, const char *path)
+{
+  const char *slash = strrchr(path, '/');
+  cut_text(buf, size, slash && slash[1] ? slash + 1 : path);
+}
+
 void rc_fig_vehicle_name(char *buf, size_t size, const rc_cli_model *m)
 {
   char file[4 * RC_FIG_VEHICLE_CHARS + 8];
-  if (m->n_files)
+  if (m->name[0])   /* the files' `name =` (issue 15) */
+    cut_text(file, sizeof file, m->name);
+  else if (m->n_files)
     short_file_name(file, sizeof file, m->files[m->n_files - 1]);
   else
     snprintf(file, sizeof file, "default vehicle");

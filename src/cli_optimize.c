@@ -208,7 +208,8 @@ static void emit_json(const rc_opt_problem *pb, const rc_opt_result *r, double s
 }
 
 /* The best design as a parameter file that reads back to it exactly. */
-static int write_params(const char *path, const rc_opt_problem *pb, const rc_opt_result *r)
+static int write_params(const char *path, const rc_opt_problem *pb, const rc_opt_result *r,
+                        const char *name)
 {
   rc_buf b;
   rc_buf_init(&b);
@@ -217,7 +218,7 @@ static int write_params(const char *path, const rc_opt_problem *pb, const rc_opt
   for (size_t i = 0; i < pb->n_vars; ++i)
     rc_buf_printf(&b, " %s", rc_opt_var_name(&pb->vars[i]));
   rc_buf_puts(&b, "\n");
-  rc_cli_params_text(&b, &r->params);
+  rc_cli_params_text_named(&b, &r->params, name);
   const int rc = rc_io_emit(&b, path);
   rc_buf_free(&b);
   return rc;
@@ -418,7 +419,7 @@ int rc_cmd_optimize(int argc, char **argv)
     emit_csv(&pb, &r, seconds);
   else
     emit_json(&pb, &r, seconds);
-  if (o.output && write_params(o.output, &pb, &r))
+  if (o.output && write_params(o.output, &pb, &r, m.name))
     return RC_EXIT_FAILURE;
   if (r.outcome == RC_OPT_INFEASIBLE)
     rc_error("optimize: no design in the ranges meets every limit");

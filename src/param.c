@@ -133,8 +133,118 @@ static rc_status parse_limit(int index, const char *number, rc_limits *limits, b
   return s;
 }
 
+/* A UTF-8 sequence's length at s (at most n bytes), 0 when it is not one: no
+ * overlong forms, surrogates or code points above U+10FFFF (RFC 3629). */
+static size_t utf8_length(const unsigned char *s, size_t n)
+{
+  if (s[0] < 0x80)
+    return 1;
+  size_t len = s[0] >= 0xf0 && s[0] <= 0xf4 ? 4 : s[0] >= 0xe0 ? 3 : s[0] >= 0xc2 ? 2 : 0;
+  if (!len || len > n || (len == 3 && s[0] > 0xef))
+    return 0;
+  for (size_t k = 1; k < len; ++k)
+    if ((s[k] & 0xc0) != 0x80)
+      return 0;
+  if ((s[0] == 0xe0 && s[1] < 0xa0) || (s[0] == 0xed && s[1] > 0x9f) ||
+      (s[0] == 0xf0 && s[1] < 0x90) || (s[0] == 0xf4 && s[1] > 0x8f))
+    return 0;
+  return len;
+}
+
+/* The text of a name: printable UTF-8, no control character (C0, DEL), 1 to
+ * RC_NAME_MAX bytes. */
+static rc_status check_name_text(const char *s, size_t n)
+{
+  if (!n || n > RC_NAME_MAX)
+    return RC_ERR_LENGTH;
+  for (size_t i = 0; i < n;) {
+    const unsigned char c = (unsigned char)s[i];
+    if (c < 0x20 || c == 0x7f)
+      return RC_ERR_TEXT;
+    size_t len = utf8_length((const unsigned char *)s + i, n - i);
+    if (!len)
+      return RC_ERR_TEXT;
+    i += len;
+  }
+  return RC_OK;
+}
+
+/* The value of a name line (comments already cut, trimmed) into out[RC_NAME_MAX + 1]:
+ * bare text as it stands, or "..." with \" and \\ the only escapes. */
+static rc_status parse_name(span value, char *out)
+{
+  char text[RC_NAME_MAX + 1];
+  size_t n = 0;
+  if (value.length && value.start[0] == '"') {
+    size_t i = 1;
+    for (; i < value.length && value.start[i] != '"'; ++i) {
+      char c = value.start[i];
+      if (c == '\\') {
+        if (i + 1 >= value.length || (value.start[i + 1] != '"' && value.start[i + 1] != '\\'))
+          return RC_ERR_QUOTE;
+        c = value.start[++i];
+      }
+      if (n == RC_NAME_MAX)
+        return RC_ERR_LENGTH;
+      text[n++] = c;
+    }
+    if (i + 1 != value.length)   /* not closed, or text after the closing quote */
+      return RC_ERR_QUOTE;
+  } else {
+    if (value.length > RC_NAME_MAX)
+      return RC_ERR_LENGTH;
+    if (memchr(value.start, '"', value.length))
+      return RC_ERR_QUOTE;   /* a quote inside bare text: quote the whole name */
+    memcpy(text, value.start, value.length);
+    n = value.length;
+  }
+  rc_status s = check_name_text(text, n);
+  if (s == RC_OK && out) {
+    memcpy(out, text, n);
+    out[n] = '\0';
+  }
+  return s;
+}
+
+void rc_params_name_value(const char *name, char *out)
+{
+  const size_t n = strlen(name);
+  const int bare = n && !strpbrk(name, "\"#\\") && !isspace((unsigned char)name[0]) &&
+                   !isspace((unsigned char)name[n - 1]);
+  if (bare) {
+    memcpy(out, name, n + 1);
+    return;
+  }
+  *out++ = '"';
+  for (const char *s = name; *s; ++s) {
+    if (*s == '"' || *s == '\\')
+      *out++ = '\\';
+    *out++ = *s;
+  }
+  *out++ = '"';
+  *out = '\0';
+}
+
+/* Where a line's comment starts: the first # outside a double-quoted name (where a
+ * backslash escapes the next byte), or end. */
+static const char *comment_start(const char *s, const char *end)
+{
+  int quoted = 0;
+  for (; s < end; ++s) {
+    if (quoted && *s == '\\' && s + 1 < end)
+      ++s;
+    else if (*s == '"')
+      quoted = !quoted;
+    else if (!quoted && *s == '#')
+      return s;
+  }
+  return end;
+}
+
+#define NAME_SEEN (RC_N_PARAMS + RC_N_LIMITS)   /* seen[]'s slot of the name line */
+
 static rc_status parse_line(span body, size_t line_no, rc_params *p, rc_limits *limits,
-                            bool *seen, rc_parse_error *err)
+                            char *vehicle_name, bool *seen, rc_parse_error *err)
 {
   const char *eq = memchr(body.start, '=', body.length);
   if (!eq)
@@ -148,6 +258,13 @@ static rc_status parse_line(span body, size_t line_no, rc_params *p, rc_limits *
     return set_error(err, RC_ERR_UNKNOWN, line_no, name);
   memcpy(key, name.start, name.length);
   key[name.length] = '\0';
+  if (!strcmp(key, "name")) {   /* text, not a number (issue 15) */
+    if (seen[NAME_SEEN])
+      return set_error(err, RC_ERR_DUPLICATE, line_no, name);
+    seen[NAME_SEEN] = true;
+    rc_status ns = parse_name(value, vehicle_name);
+    return ns == RC_OK ? RC_OK : set_error(err, ns, line_no, name);
+  }
   int index = rc_params_lookup(key);
   if (value.length >= sizeof number)
     return set_error(err, RC_ERR_NUMBER, line_no, name);
@@ -180,11 +297,18 @@ rc_status rc_params_parse(const char *text, size_t length, rc_params *p, rc_pars
 rc_status rc_params_parse_limits(const char *text, size_t length, rc_params *p,
                                  rc_limits *limits, rc_parse_error *err)
 {
+  return rc_params_parse_named(text, length, p, limits, NULL, err);
+}
+
+rc_status rc_params_parse_named(const char *text, size_t length, rc_params *p,
+                                rc_limits *limits, char *vehicle_name, rc_parse_error *err)
+{
   rc_params work = *p;
   rc_limits work_limits;
   if (limits)
     work_limits = *limits;
-  bool seen[RC_N_PARAMS + RC_N_LIMITS] = {false};
+  char work_name[RC_NAME_MAX + 1] = "";
+  bool seen[RC_N_PARAMS + RC_N_LIMITS + 1] = {false};
   size_t line_no = 0;
   const char *end = text + length;
   if (length >= 3 && !memcmp(text, "\xEF\xBB\xBF", 3))   /* a UTF-8 byte order mark */
@@ -193,12 +317,12 @@ rc_status rc_params_parse_limits(const char *text, size_t length, rc_params *p,
     const char *nl = memchr(line, '\n', (size_t)(end - line));
     const char *line_end = nl ? nl : end;
     ++line_no;
-    const char *hash = memchr(line, '#', (size_t)(line_end - line));
-    span body = trim(line, (size_t)((hash ? hash : line_end) - line));
+    span body = trim(line, (size_t)(comment_start(line, line_end) - line));
     if (memchr(line, '\0', (size_t)(line_end - line)))
       return set_error(err, RC_ERR_SYNTAX, line_no, (span){"", 0});
     if (body.length) {
-      rc_status s = parse_line(body, line_no, &work, limits ? &work_limits : NULL, seen, err);
+      rc_status s = parse_line(body, line_no, &work, limits ? &work_limits : NULL,
+                               work_name, seen, err);
       if (s != RC_OK)
         return s;
     }
@@ -207,5 +331,7 @@ rc_status rc_params_parse_limits(const char *text, size_t length, rc_params *p,
   *p = work;
   if (limits)
     *limits = work_limits;
+  if (vehicle_name && seen[NAME_SEEN])
+    memcpy(vehicle_name, work_name, sizeof work_name);
   return set_error(err, RC_OK, 0, (span){"", 0});
 }

@@ -118,7 +118,9 @@ const char *rc_provenance_vehicle(char *buf, size_t n, const rc_cli_model *m)
 {
   size_t used = 0;
   buf[0] = '\0';
-  for (size_t i = 0; i < m->n_files && used < n; ++i) {
+  if (m->name[0])   /* the files' `name =` (issue 15) */
+    used = (size_t)snprintf(buf, n, "%s", m->name);
+  for (size_t i = 0; !m->name[0] && i < m->n_files && used < n; ++i) {
     const char *base = strrchr(m->files[i], '/');
     base = base ? base + 1 : m->files[i];
     size_t len = strlen(base);

@@ -29,8 +29,9 @@ int rc_provenance_init(rc_provenance *p, int argc, char *const *argv, const rc_p
 /* The canonical text of a parameter set, "name=value\n" for every parameter in the
  * table's order, each value in the shortest text that reads back exactly (rc_num):
  * what params_sha256 hashes. The same text comes out of
- *   ridecomfort params --dump | awk '!/^#/ && NF {print $1 "=" $3}'
- * so `... | sha256sum` checks a report's hash. */
+ *   ridecomfort params --dump | awk '!/^#/ && NF && $1 != "name" {print $1 "=" $3}'
+ * so `... | sha256sum` checks a report's hash. The vehicle's `name =` is left out: the
+ * hash identifies the numbers, and renaming a vehicle changes none of them. */
 void rc_provenance_params_text(rc_buf *b, const rc_params *params);
 /* Hex SHA-256 (nettle) of rc_provenance_params_text; hex has 65 bytes. 0, or -1 out
  * of memory (hex is then ""). */

@@ -50,6 +50,9 @@ typedef enum {
   RC_ERR_EIGEN,       /* eigen-decomposition failed or gave non-finite modes */
   RC_ERR_SOLVE,       /* a linear solve failed (singular or non-finite) */
   RC_ERR_GRID,        /* the frequency integral is not finite */
+  RC_ERR_TEXT,        /* a name with a control character or invalid UTF-8 */
+  RC_ERR_LENGTH,      /* a name longer than RC_NAME_MAX bytes, or empty */
+  RC_ERR_QUOTE,       /* a quoted name not closed, text after it, or a bad escape */
   RC_WARN_TYPICAL,    /* not an error: a value outside the typical range, used */
 } rc_status;
 
@@ -462,6 +465,19 @@ double *rc_limits_at(rc_limits *l, size_t index);
  * checked and dropped, as rc_params_parse does). A limit must be > 0. */
 rc_status rc_params_parse_limits(const char *text, size_t length, rc_params *p,
                                  rc_limits *limits, rc_parse_error *err);
+
+/* The vehicle's name a parameter file may give (issue 15): `name = Some Vehicle`, or
+ * `name = "Some \"quoted\" # name"` (in quotes a # is text, \" and \\ the only
+ * escapes), at most RC_NAME_MAX bytes of UTF-8 without control characters. Text, never
+ * a number: it is kept out of rc_params and every numeric path. */
+#define RC_NAME_MAX 64
+/* rc_params_parse_limits that also keeps the name in name[RC_NAME_MAX + 1] when the
+ * file gives one (untouched when it gives none; NULL: checked and dropped). */
+rc_status rc_params_parse_named(const char *text, size_t length, rc_params *p,
+                                rc_limits *limits, char *name, rc_parse_error *err);
+/* The name as a value that reads back to it: bare when it can be, else quoted and
+ * escaped; out of RC_NAME_MAX * 2 + 3 bytes. */
+void rc_params_name_value(const char *name, char *out);
 
 /* The triangle of one evaluation against the limits: 3-sigma values and verdicts. */
 typedef struct {

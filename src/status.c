@@ -1,6 +1,8 @@
 /* Messages for rc_status. */
 #include "rc.h"
 
+_Static_assert(RC_NAME_MAX == 64, "RC_ERR_LENGTH's message says 64 bytes");
+
 const char *rc_strerror(rc_status status)
 {
   switch (status) {
@@ -18,6 +20,9 @@ const char *rc_strerror(rc_status status)
   case RC_ERR_SOLVE: return "linear solve failed (singular or not finite)";
   case RC_WARN_TYPICAL: return "outside the typical range for road vehicles";
   case RC_ERR_GRID: return "frequency integral failed (grid: not finite)";
+  case RC_ERR_TEXT: return "a control character or invalid UTF-8 in the name";
+  case RC_ERR_LENGTH: return "empty, or longer than the 64 bytes a name may have";
+  case RC_ERR_QUOTE: return "a quote not closed, text after it, or an escape other than \\\" and \\\\";
   }
   return "unknown error";
 }

@@ -175,6 +175,24 @@ titles longname.gp | grep -q "a\\\\_vehicle\\\\_file\\\\_with\\\\_a\\\\_name\\\\
 ok $? "a vehicle name is cut at 48 characters"
 "$rc" plot --help | grep -q "cut to 48 characters"; ok $? "and plot --help says so"
 
+# ---------------------------------------------------------------- the vehicle's name
+{ printf 'name = "Van #2 \\"long\\" wheelbase"   # the name\n'; cat my_van.params; } >named.params
+"$rc" plot psd -o named.png --keep-script -p named.params 2>err; ok $? "a named vehicle draws $(cat err)"
+titles named.gp | grep -qF "Van #2 \"long\" wheelbase · 60 km/h · class B road"
+ok $? "its title gives the file's name = entry, not the file's name"
+[ "$(grep -o 'sha256 [0-9a-f]*' named.gp)" = "$(grep -o 'sha256 [0-9a-f]*' def.gp)" ]
+ok $? "the name is not hashed: the same numbers, the same parameter hash"
+"$rc" params -p named.params --dump >named2.params && "$rc" params -p named2.params --dump | cmp -s - named2.params &&
+  grep -qxF 'name  = "Van #2 \"long\" wheelbase"' named2.params
+ok $? "params --dump writes the name back, quoted, and it reads back the same"
+printf 'k_d = 30000\nname = tab\there\n' >tab.params
+expect_error "a control character in a name: file, line, field" "^ridecomfort: tab.params:2: name: a control character" \
+  plot psd -p tab.params -o fail.png
+printf 'name = %s\n' "$(printf '%065d' 0)" >long.params
+expect_error "a name over 64 bytes" "^ridecomfort: long.params:1: name: empty, or longer than the 64 bytes" \
+  plot psd -p long.params -o fail.png
+[ ! -e fail.png ]; ok $? "no image from a refused name"
+
 # ---------------------------------------------------------------- provenance
 SOURCE_DATE_EPOCH=86400 "$rc" plot psd -o prov.png --keep-script --speed 70
 # the report's provenance line (rc_provenance_line); the hash is SHA-256 of the

@@ -142,6 +142,88 @@ static void test_parse(void)
   ok(!memcmp(&p, &before, sizeof p), "nothing applied when a later line is bad");
 }
 
+/* The vehicle's `name =` (issue 15): text, kept apart from the numbers; the expected
+ * names are the lines' text as written, read by eye. */
+static int is_string(const char *got, const char *want, const char *what)
+{
+  return ok(!strcmp(got, want), "%s ('%s')", what, got);
+}
+
+static rc_status parse_named(const char *text, rc_params *p, char *name, rc_parse_error *err)
+{
+  return rc_params_parse_named(text, strlen(text), p, NULL, name, err);
+}
+
+static void test_name(void)
+{
+  rc_params p, def;
+  rc_params_default(&def);
+  rc_parse_error err;
+  char name[RC_NAME_MAX + 1] = "";
+  p = def;
+  is_int(parse_named("name = My Van 2  # a comment\nk_d = 30000\n", &p, name, &err), RC_OK,
+         "a bare name with a comment");
+  is_string(name, "My Van 2", "bare: trimmed, the comment cut");
+  is_double_rel(p.k_d, 30000, 0, "the numbers beside it still read");
+  p = def;
+  is_int(parse_named("name = \"Rally #1 \\\"fast\\\" C:\\\\x\"   # note\n", &p, name, &err), RC_OK,
+         "a quoted name with # and escapes");
+  is_string(name, "Rally #1 \"fast\" C:\\x", "quoted: # is text, \\\" and \\\\ unescaped");
+  ok(!memcmp(&p, &def, sizeof p), "a name changes no parameter");
+  is_int(parse_named("name = \xC5\xA0koda \xE2\x80\x93 test\n", &p, name, &err), RC_OK, "UTF-8 in a name");
+  is_string(name, "\xC5\xA0koda \xE2\x80\x93 test", "UTF-8 kept as written");
+  strcpy(name, "untouched");
+  is_int(parse_named("k_d = 30000\n", &p, name, &err), RC_OK, "a file without a name");
+  is_string(name, "untouched", "leaves the name as it was");
+  is_int(rc_params_parse(("name = x\n"), 9, &p, &err), RC_OK, "rc_params_parse accepts and drops a name");
+  /* 64 bytes pass, 65 do not; 32 two-byte characters are 64 bytes */
+  char text[256];
+  snprintf(text, sizeof text, "name = %s\n", "0123456789012345678901234567890123456789012345678901234567890123");
+  is_int(parse_named(text, &p, name, &err), RC_OK, "64 bytes: allowed");
+  snprintf(text, sizeof text, "name = \"%s\"\n", "01234567890123456789012345678901234567890123456789012345678901234");
+  is_int(parse_named(text, &p, name, &err), RC_ERR_LENGTH, "65 bytes quoted: refused");
+
+  struct {
+    const char *text;
+    rc_status status;
+    size_t line;
+  } bad[] = {
+    {"k_d = 30000\nname = a\tb\n", RC_ERR_TEXT, 2},           /* a tab */
+    {"name = \"a\x7f b\"\n", RC_ERR_TEXT, 1},              /* DEL */
+    {"name = \"a\\\"\n", RC_ERR_QUOTE, 1},                /* the closing quote escaped */
+    {"name = \"a\" b\n", RC_ERR_QUOTE, 1},                /* text after the quote */
+    {"name = \"a\\n\"\n", RC_ERR_QUOTE, 1},               /* \n is not an escape here */
+    {"name = a \"b\"\n", RC_ERR_QUOTE, 1},                /* a quote in bare text */
+    {"name =\n", RC_ERR_LENGTH, 1},                       /* empty */
+    {"name = \"\"\n", RC_ERR_LENGTH, 1},
+    {"name = \xC3\x28\n", RC_ERR_TEXT, 1},                /* invalid UTF-8 */
+    {"name = \xED\xA0\x80\n", RC_ERR_TEXT, 1},            /* a UTF-16 surrogate */
+    {"name = a\n\nname = b\n", RC_ERR_DUPLICATE, 3},
+    {"name = 01234567890123456789012345678901234567890123456789012345678901234\n", RC_ERR_LENGTH, 1},
+  };
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
+    strcpy(name, "before");
+    p = def;
+    rc_status s = parse_named(bad[i].text, &p, name, &err);
+    ok(s == bad[i].status && err.line == bad[i].line && !strcmp(err.name, "name") &&
+       !strcmp(name, "before"), "bad name %zu: %s at line %zu (got %s at %zu), nothing kept",
+       i + 1, rc_strerror(bad[i].status), bad[i].line, rc_strerror(s), err.line);
+  }
+  /* the writer's value reads back to the same name */
+  static const char *const names[] = {"Van", "  lead", "a # b", "q\"uote\\d", "Škoda"};
+  int back = 1;
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; ++i) {
+    char value[2 * RC_NAME_MAX + 3], line[3 * RC_NAME_MAX];
+    rc_params_name_value(names[i], value);
+    snprintf(line, sizeof line, "name = %s # c\n", value);
+    back &= parse_named(line, &p, name, &err) == RC_OK && !strcmp(name, names[i]);
+  }
+  ok(back, "rc_params_name_value reads back: bare, spaces kept, #, quote and backslash");
+  char v[2 * RC_NAME_MAX + 3];
+  rc_params_name_value("a # b", v);
+  is_string(v, "\"a # b\"", "a # is quoted");
+}
+
 static void test_factors(void)
 {
   rc_params base, p;
@@ -183,6 +265,7 @@ int main(void)
   test_table();
   test_shipped_file();
   test_parse();
+  test_name();
   test_factors();
   return done_testing();
 }
