@@ -44,6 +44,10 @@ typedef struct {
   const char *bands_text;   /* --bands as given; NULL: the default bands */
   rc_bands bands;           /* parsed once --band is known; n_bands 0 (rc_fig_opts_init):
                              * the defaults */
+  /* issue 11: plot psd --output NAME[,NAME...]: any output psd takes, up to
+   * RC_FIG_PSD_OUTPUTS of one unit; n_outputs 0: seat and rail */
+  rc_output outputs[RC_N_OUTPUTS];
+  size_t n_outputs;
 } rc_fig_opts;
 
 /* Default size of PDF and SVG figures: a report column, 16 cm wide and 10 cm high
@@ -92,6 +96,7 @@ typedef struct {
 } rc_fig_kind;
 extern const rc_fig_kind rc_fig_kinds[RC_FIG_N_KINDS];
 
+#define RC_FIG_PSD_OUTPUTS 4     /* plot psd --output: at most this many curves */
 #define RC_FIG_VEHICLE_CHARS 48   /* a longer vehicle name is cut, "..." (plot --help) */
 #define RC_FIG_PROVENANCE_SIZE 400
 

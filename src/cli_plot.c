@@ -64,6 +64,11 @@ static void print_response_help(FILE *out)
 static const char plot_options_help[] =
     "Options:\n"
     "  -o, --output FILE      the image to write (atomically)\n"
+    "      --output NAME[,NAME...]\n"
+    "                         psd: the PSD of any output 'psd --output' takes (a\n"
+    "                         value not ending in .png, .svg or .pdf), up to\n"
+    "                         4 of one unit, in its unit squared per Hz; only seat\n"
+    "                         and rail are weighted, the others drawn unweighted\n"
     "      --size WxH         image size in pixels (PDF: 72 pixels an inch); default\n"
     "                         a size for each kind in PNG, and a report column,\n"
     "                         16 x 10 cm with 10 pt text, in PDF and SVG\n"
@@ -146,6 +151,54 @@ static void note_common(rc_fig_opts *o, const char *arg)
   else if (strncmp(arg, "-o", 2) && !option_is(arg, "--output") && !option_is(arg, "--size") &&
            strcmp(arg, "--keep-script") && !option_is(arg, "--gnuplot-timeout") && !o->model_arg)
     o->model_arg = arg;
+}
+
+/* plot psd --output NAME[,NAME...] (issue 11): 1 when argv[*i] is --output with a
+ * value that is not an image's name (taken as outputs, *i advanced), 0 when it is one
+ * (then --output is the image, as -o), -1 after a message (not an output). */
+static int psd_output_option(rc_fig_opts *o, int argc, char **argv, int *i)
+{
+  int j = *i, bad = 0;
+  if (!option_is(argv[j], "--output"))
+    return 0;
+  const char *v = rc_cli_value("--output", argc, argv, &j, &bad);
+  if (!v)
+    return 0;   /* no value: the common option says so */
+  if (rc_plot_format_of(v) >= 0)
+    return 0;   /* an image's name: .png, .svg, .pdf */
+  *i = j;
+  return rc_io_outputs("--output", v, o->outputs, &o->n_outputs) ? -1 : 1;
+}
+
+/* The outputs of plot psd --output: psd plots only, at most RC_FIG_PSD_OUTPUTS of one
+ * unit, not with --breakdown (which is of seat and rail). An exit status. */
+static int check_psd_outputs(const rc_fig_opts *o)
+{
+  if (!o->n_outputs)
+    return RC_EXIT_OK;
+  const char *first = rc_output_names[o->outputs[0]];
+  if (o->kind != RC_FIG_PSD) {
+    rc_error("--output %s: only psd plots take an output; the image is -o FILE", first);
+    return RC_EXIT_USAGE;
+  }
+  if (o->n_outputs > RC_FIG_PSD_OUTPUTS) {
+    rc_error("--output: %zu outputs; a PSD figure draws at most %d", o->n_outputs,
+             RC_FIG_PSD_OUTPUTS);
+    return RC_EXIT_USAGE;
+  }
+  for (size_t k = 1; k < o->n_outputs; ++k)
+    if (strcmp(rc_output_units[o->outputs[k]], rc_output_units[o->outputs[0]])) {
+      rc_error("--output: %s (%s) and %s (%s) differ in unit; one figure, one unit", first,
+               rc_output_units[o->outputs[0]], rc_output_names[o->outputs[k]],
+               rc_output_units[o->outputs[k]]);
+      return RC_EXIT_USAGE;
+    }
+  if (o->breakdown || o->bands_text) {
+    rc_error("%s: of the seat and rail a_w, psd's default outputs; not with --output",
+             o->breakdown ? "--breakdown" : "--bands");
+    return RC_EXIT_USAGE;
+  }
+  return RC_EXIT_OK;
 }
 
 /* The checks of pareto and effects options once all are read. */
@@ -242,7 +295,7 @@ static int plot_finish_args(rc_fig_opts *o)
     rc_error("--baseline: only %s plots draw a baseline", kind_list(list, sizeof list, " and ", 1));
     return RC_EXIT_USAGE;
   }
-  if (check_doe_args(o))
+  if (check_doe_args(o) || check_psd_outputs(o))
     return RC_EXIT_USAGE;
   int st = rc_cli_model_finish(&o->m);
   if (st == RC_EXIT_OK)
@@ -286,7 +339,12 @@ static int parse_plot_args(rc_fig_opts *o, int argc, char **argv)
       }
       continue;
     }
-    int r = rc_fig_common_option(o, argc, argv, &i);
+    int r = psd_output_option(o, argc, argv, &i);
+    if (r < 0)
+      return RC_EXIT_USAGE;
+    if (r > 0)
+      continue;
+    r = rc_fig_common_option(o, argc, argv, &i);
     if (r < 0)
       return RC_EXIT_USAGE;
     if (r > 0) {

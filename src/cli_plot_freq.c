@@ -8,6 +8,7 @@
 
 #include <complex.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli_figure_priv.h"
@@ -67,6 +68,104 @@ static int psd_breakdown(rc_fig_canvas *cv, rc_fig_engine *e, rc_plot_panel *p, 
   return RC_EXIT_OK;
 }
 
+/* The PSD axis of a unit: its words and the unit squared per Hz. */
+static const char *psd_axis_label(const char *unit)
+{
+  return !strcmp(unit, "m/s^2")     ? "Acceleration PSD ((m/s²)²/Hz)"
+         : !strcmp(unit, "rad/s^2") ? "Angular acceleration PSD ((rad/s²)²/Hz)"
+         : !strcmp(unit, "N")       ? "Force PSD (N²/Hz)"
+         : !strcmp(unit, "m")       ? "Displacement PSD (m²/Hz)"
+                                    : "PSD of a ratio (1/Hz)";
+}
+
+/* "tyre_load_1 (1.23e+03 N r.m.s.)": the unweighted r.m.s. in the output's unit. */
+static const char *output_rms_note(rc_fig_canvas *cv, rc_output out, const char *what,
+                                   double rms)
+{
+  const char *unit = rc_output_units[out];
+  const char *u = !strcmp(unit, "m/s^2") ? " m/s²" : !strcmp(unit, "rad/s^2") ? " rad/s²"
+                  : !strcmp(unit, "1")   ? ""
+                                         : rc_fig_text(cv, " %s", unit);
+  return rc_fig_text(cv, "%s (%.4g%s r.m.s.)", what, rms, u);
+}
+
+/* plot psd --output (issue 11): the PSDs of the chosen outputs, one unit. Only seat and
+ * rail are weighted (as eval weights them), with their unweighted spectra beside; every
+ * other output is drawn weighting-free, with its r.m.s., and the figure carries no
+ * comfort band or weighting shading: its subtitle says "unweighted" unless a weighted
+ * seat or rail is drawn. */
+static int build_psd_outputs(rc_fig_canvas *cv, rc_fig_engine *e, const rc_result *res,
+                             const rc_result *bres)
+{
+  const rc_fig_opts *o = e->o;
+  const rc_conditions *c = &o->m.cond;
+  int any_weighted = 0;
+  for (size_t k = 0; k < o->n_outputs; ++k)
+    any_weighted |= c->weighting != RC_WEIGHT_NONE &&
+                    (o->outputs[k] == RC_OUT_SEAT || o->outputs[k] == RC_OUT_RAIL);
+  rc_cli_model *shown = malloc(sizeof *shown);   /* the subtitle's conditions */
+  if (!shown)
+    return rc_fig_fail(e, "out of memory");
+  *shown = o->m;
+  if (!any_weighted)
+    shown->cond.weighting = RC_WEIGHT_NONE;
+  const char *what = o->n_outputs == 1
+                         ? rc_fig_text(cv, "PSD of the %s (%s)", rc_output_descriptions[o->outputs[0]],
+                                       rc_fig_verbatim_markup(cv, rc_output_names[o->outputs[0]]))
+                         : "PSD of each output";
+  rc_plot_panel *p = rc_fig_panel(cv, rc_fig_titled(cv, what, shown), "Frequency (Hz)",
+                                  psd_axis_label(rc_output_units[o->outputs[0]]));
+  free(shown);
+  rc_fig_log_axes(cv, p, c->f1, c->f2);
+  p->key = RC_PLOT_KEY_ABOVE;
+  double *f = cv->grid;
+  rc_fig_log_grid(c->f1, c->f2, f, NF);
+  static const rc_plot_color col[RC_FIG_PSD_OUTPUTS] = {RC_PLOT_BLUE, RC_PLOT_VERMILLION,
+                                                        RC_PLOT_GREEN, RC_PLOT_PURPLE};
+  static const int dash[RC_FIG_PSD_OUTPUTS] = {RC_PLOT_SOLID, RC_PLOT_DASHED, RC_PLOT_DASHDOT,
+                                               RC_PLOT_LONGDASH};
+  static const int dash_u[2] = {RC_PLOT_DOTTED, RC_PLOT_SPARSEDOT};
+  static const rc_plot_mark mark[RC_FIG_PSD_OUTPUTS] = {RC_PLOT_MARK_CIRCLE, RC_PLOT_MARK_SQUARE,
+                                                        RC_PLOT_MARK_TRIANGLE, RC_PLOT_MARK_DIAMOND};
+  const char *changed = e->base_modal ? rc_fig_baseline_words(cv, e) : NULL;
+  size_t companions = 0;
+  for (size_t k = 0; k < o->n_outputs; ++k) {
+    const rc_output out = o->outputs[k];
+    const char *name = rc_fig_verbatim_markup(cv, rc_output_names[out]);
+    const int weighted = c->weighting != RC_WEIGHT_NONE && (out == RC_OUT_SEAT || out == RC_OUT_RAIL);
+    const rc_weighting w = weighted ? c->weighting : RC_WEIGHT_NONE;
+    const char *wl = rc_weighting_markups[c->weighting];
+    double *y = rc_fig_curve(cv, NULL);
+    psd_curve(e->modal, c, out, w, f, y);
+    rc_fig_series(cv, RC_PLOT_LINES, f, y, NF, col[k], dash[k],
+                  weighted ? rms_note(cv, rc_fig_text(cv, "%s, %s", name, wl),
+                                      out == RC_OUT_SEAT ? res->seat_rms : res->rail_rms)
+                           : output_rms_note(cv, out, rc_fig_text(cv, "%s, unweighted", name),
+                                             res->unweighted[out]));
+    if (weighted) {   /* the unweighted spectrum beside the weighted one, thin */
+      double *u = rc_fig_curve(cv, NULL);
+      psd_curve(e->modal, c, out, RC_WEIGHT_NONE, f, u);
+      rc_fig_series(cv, RC_PLOT_LINES, f, u, NF, col[k], dash_u[companions++ % 2],
+                    rc_fig_text(cv, "%s, unweighted", name))->width = 1.3;
+    }
+    if (e->base_modal) {
+      double *b = rc_fig_curve(cv, NULL);
+      psd_curve(e->base_modal, c, out, w, f, b);
+      const double brms = weighted ? (out == RC_OUT_SEAT ? bres->seat_rms : bres->rail_rms)
+                                   : bres->unweighted[out];
+      const char *who = rc_fig_text(cv, "%s: %s, %s", k ? "baseline" : changed, name,
+                                    weighted ? wl : "unweighted");
+      rc_plot_series *s = rc_fig_series(cv, RC_PLOT_LINES, f, b, NF, col[k], dash[k],
+                                        weighted ? rms_note(cv, who, brms)
+                                                 : output_rms_note(cv, out, who, brms));
+      s->width = 1.4;
+      s->mark = mark[k];
+    }
+  }
+  rc_fig_clip_log_y(p, 6);
+  return RC_EXIT_OK;
+}
+
 int rc_fig_build_psd(rc_fig_canvas *cv, rc_fig_engine *e)
 {
   const rc_cli_model *m = &e->o->m;
@@ -77,6 +176,8 @@ int rc_fig_build_psd(rc_fig_canvas *cv, rc_fig_engine *e)
     s = rc_eval_modal(e->ev, e->base_modal, c, &bres);
   if (s != RC_OK)
     return rc_fig_fail(e, "the PSD could not be computed: %s", rc_strerror(s));
+  if (e->o->n_outputs)
+    return build_psd_outputs(cv, e, &res, &bres);
 
   const char *wl = rc_weighting_markups[c->weighting];
   int weighted = c->weighting != RC_WEIGHT_NONE;

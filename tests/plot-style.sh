@@ -175,6 +175,44 @@ titles longname.gp | grep -q "a\\\\_vehicle\\\\_file\\\\_with\\\\_a\\\\_name\\\\
 ok $? "a vehicle name is cut at 48 characters"
 "$rc" plot --help | grep -q "cut to 48 characters"; ok $? "and plot --help says so"
 
+# ---------------------------------------------------------------- plot psd --output (issue 11)
+# The area under the plotted PSD (trapezoids over the script's own data block, 400
+# log-spaced points) against eval's r.m.s. squared of that output, worked here by awk.
+# Tolerance 1e-4 relative: the trapezoid rule's error on that grid (about 2.5e-5
+# measured on these spectra); eval's own integral is good to 1e-6.
+cond="--road C --speed 90 --weighting wk"
+"$rc" eval --format csv $cond >ev.csv
+for pair in "tyre_load_1 N²/Hz Force" "tyre_load_ratio_2 1/Hz ratio" "travel_3 m²/Hz Displacement" \
+            "cushion m²/Hz Displacement" "mount_defl_1 m²/Hz Displacement"; do
+  set -- $pair
+  out=$1
+  "$rc" plot psd --output $out -o out-$out.png --keep-script $cond 2>err
+  ok $? "plot psd --output $out draws $(cat err)"
+  area=$(sed -n '/^\$p1s1 << EOD/,/^EOD/p' out-$out.gp | sed '1d;$d' |
+    awk 'NR > 1 { s += ($1 - f) * ($2 + y) / 2 } { f = $1; y = $2 } END { printf "%.10g", s }')
+  rms=$(awk -F, -v c="${out}_unweighted" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == c) k = i } NR == 2 { print $k }' ev.csv)
+  awk -v a="$area" -v r="$rms" 'BEGIN { d = a / (r * r) - 1; exit !(r > 0 && d < 1e-4 && d > -1e-4) }'
+  ok $? "$out: the plotted PSD's area $area = eval's r.m.s.² $rms² to 1e-4"
+  grep "^set ylabel" out-$out.gp | grep -q "$3.*($2)"; ok $? "$out: the axis is in $2"
+  ! grep -qi "uncomfortable\|Annex C\|^set object" out-$out.gp && titles out-$out.gp | grep -q " · unweighted · "
+  ok $? "$out: no comfort band, no shading, and the subtitle says unweighted"
+done
+"$rc" plot psd --output travel_1,travel_2,travel_3,travel_4 -o travel.png --keep-script $cond
+n=$(line_styles travel.gp | awk '$5 == "titled"' | wc -l); dup=$(same_style travel.gp)
+[ "$n" -eq 4 ] && [ -z "$dup" ]; ok $? "four travels: $n curves that differ in dash, width or marker (alike: '$dup')"
+"$rc" plot psd --output seat -o oseat.png --keep-script $cond
+grep -q "title 'seat, W_k (0.\([0-9]*\) m/s² r.m.s.)'" oseat.gp && grep -q "title 'seat, unweighted'" oseat.gp
+ok $? "--output seat: weighted (as eval weights it) and unweighted"
+"$rc" plot psd --output out.png --keep-script && [ -s out.png ]; ok $? "--output FILE.png is still the image"
+expect_error "--output: two units in one figure" "^ridecomfort: --output: seat (m/s^2) and travel_1 (m) differ in unit" \
+  plot psd --output seat,travel_1 -o fail.png
+expect_error "--output: not an output" "^ridecomfort: --output: 'nose' is not an output" plot psd --output nose -o fail.png
+expect_error "--output NAME: psd only" "^ridecomfort: --output travel_1: only psd plots" plot transfer --output travel_1 -o fail.png
+expect_error "--output with --breakdown" "^ridecomfort: --breakdown: of the seat and rail" plot psd --output cushion --breakdown -o fail.png
+expect_error "--output: five curves" "^ridecomfort: --output: 5 outputs; a PSD figure draws at most 4" \
+  plot psd --output travel_1,travel_2,travel_3,travel_4,cushion -o fail.png
+[ ! -e fail.png ]; ok $? "no image from a refused --output"
+
 # ---------------------------------------------------------------- the vehicle's name
 { printf 'name = "Van #2 \\"long\\" wheelbase"   # the name\n'; cat my_van.params; } >named.params
 "$rc" plot psd -o named.png --keep-script -p named.params 2>err; ok $? "a named vehicle draws $(cat err)"
