@@ -7,8 +7,10 @@
 #include <string.h>
 
 #include "buf.h"
+#include "cli_figure.h"
 #include "cli_io.h"
 #include "cli_road.h"
+#include "provenance.h"
 
 static const char drive_usage[] =
     "Usage: ridecomfort drive [OPTION]... [-o FILE.csv]\n"
@@ -31,6 +33,8 @@ typedef struct {
   rc_output outs[RC_N_OUTPUTS];
   size_t n_outs;
   const char *out_path;
+  int argc;      /* the command line, for the file's provenance */
+  char **argv;
 } drive_options;
 
 static int drive_option(void *ctx, int argc, char **argv, int *i)
@@ -295,6 +299,10 @@ static int write_history(const drive_options *o, const rc_cli_model *m, const dr
   for (size_t e = 0; e < o->road.n_events; ++e)
     rc_buf_printf(&b, "# event %s front %.6g s rear %.6g s\n", o->road.event_text[e],
                   o->road.events[e].start / r->v, (o->road.events[e].start + r->L) / r->v);
+  /* what plot drive titles the figure with, and its footer's provenance (issue 15) */
+  char vehicle[RC_FIG_PROVENANCE_SIZE];
+  rc_fig_vehicle_name(vehicle, sizeof vehicle, m);
+  rc_provenance_data_lines(&b, o->argc, o->argv, m, vehicle, road);
   rc_buf_printf(&b, "# time in s; accelerations in m/s^2 or rad/s^2; *_w weighted %s, "
                 "*_rms its 1 s running r.m.s.\n", rc_weighting_names[m->cond.weighting]);
   rc_buf_puts(&b, "time");
@@ -321,7 +329,8 @@ static int write_history(const drive_options *o, const rc_cli_model *m, const dr
 int rc_cmd_drive(int argc, char **argv)
 {
   rc_cli_model m;
-  drive_options o = {.rate = 1000, .outs = {RC_OUT_SEAT, RC_OUT_RAIL}, .n_outs = 2};
+  drive_options o = {.rate = 1000, .outs = {RC_OUT_SEAT, RC_OUT_RAIL}, .n_outs = 2,
+                     .argc = argc, .argv = argv};
   rc_cli_model_init(&m);
   rc_cli_road_init(&o.road);
   const char *const help[] = {drive_usage, rc_cli_road_help, rc_cli_model_help, NULL};

@@ -183,16 +183,21 @@ const char *rc_fig_name_markup(rc_fig_canvas *cv, const char *name)
 }
 
 /* The enhanced-text characters escaped, as rc_plot_quote's verbatim does. */
-const char *rc_fig_verbatim_markup(rc_fig_canvas *cv, const char *s)
+void rc_fig_verbatim(char *out, size_t size, const char *s)
 {
-  char out[RC_FIG_MAX_TEXT];
   size_t n = 0;
-  for (; *s && n + 2 < sizeof out; ++s) {
+  for (; *s && n + 2 < size; ++s) {
     if (strchr("^_@&~{}\\", *s))
       out[n++] = '\\';
     out[n++] = *s;
   }
   out[n] = '\0';
+}
+
+const char *rc_fig_verbatim_markup(rc_fig_canvas *cv, const char *s)
+{
+  char out[RC_FIG_MAX_TEXT];
+  rc_fig_verbatim(out, sizeof out, s);
   return rc_fig_text(cv, "%s", out);
 }
 

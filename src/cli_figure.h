@@ -109,6 +109,10 @@ void rc_fig_vehicle_name(char *buf, size_t size, const rc_cli_model *m);
  * command as typed (argv of the subcommand). */
 void rc_fig_provenance(char *buf, size_t size, int argc, char *const *argv, const rc_params *p);
 
+/* User text (a file name, a vehicle's name) as enhanced-text markup that prints as
+ * typed, into out[size] (cut to fit). */
+void rc_fig_verbatim(char *out, size_t size, const char *s);
+
 /* The DOE response named `name` (seat, rail, z_b, ...), or -1. */
 int rc_fig_response_lookup(const char *name);
 

@@ -10,9 +10,11 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_figure.h"
 #include "cli_io.h"
 #include "gnuplot.h"
 #include "plot.h"
+#include "provenance.h"
 
 #define MAX_POINTS 8000   /* a curve's points after min/max decimation */
 #define MAX_EVENTS 64
@@ -21,7 +23,66 @@ typedef struct {
   const char *table, *output;
   unsigned width, height;
   int keep_script;
+  int argc;        /* plot's command line, for the footer */
+  char **argv;
 } road_plot_opts;
+
+/* What drive -o and profile -o record of their run (rc_provenance_data_lines): the
+ * figure's subtitle and footer. Empty fields: a file written before they did. */
+typedef struct {
+  char vehicle[RC_FIG_PROVENANCE_SIZE], speed[64], road[512], weighting[16], band[96],
+      hash[80], command[RC_PROVENANCE_COMMAND_MAX + 8];
+  char subtitle[2048];                          /* markup */
+  char footer[RC_FIG_PROVENANCE_SIZE + RC_PROVENANCE_COMMAND_MAX];
+} road_meta;
+
+/* The file's record, the subtitle "VEHICLE · 36 km/h · ROAD · W_b · 0.5–80 Hz" (a
+ * profile: "ROAD · the road alone: no vehicle, unweighted · fit N1–N2 cycle/m")
+ * and the footer: plot's provenance line with the file's parameter hash, then the
+ * command that wrote the file. */
+static void read_meta(const road_plot_opts *o, const char *text, const char *fit,
+                      road_meta *mt)
+{
+  static const char *const keys[] = {"vehicle", "speed_kmh", "road", "weighting", "band_hz",
+                                     "params_sha256", "command"};
+  char *const field[] = {mt->vehicle, mt->speed, mt->road, mt->weighting, mt->band, mt->hash,
+                         mt->command};
+  const size_t size[] = {sizeof mt->vehicle, sizeof mt->speed, sizeof mt->road,
+                         sizeof mt->weighting, sizeof mt->band, sizeof mt->hash,
+                         sizeof mt->command};
+  for (size_t k = 0; k < sizeof keys / sizeof keys[0]; ++k)
+    rc_provenance_data_value(text ? text : "", keys[k], field[k], size[k]);
+  char veh[sizeof mt->vehicle * 2], road[sizeof mt->road * 2], file[1024];
+  rc_fig_verbatim(veh, sizeof veh, mt->vehicle);
+  rc_fig_verbatim(road, sizeof road, mt->road);
+  const int w = rc_weighting_lookup(mt->weighting);
+  double f1, f2;
+  if (mt->vehicle[0] && w >= 0 && sscanf(mt->band, "%lf %lf", &f1, &f2) == 2)
+    snprintf(mt->subtitle, sizeof mt->subtitle, "%s · %s km/h · %s · %s · %g–%g Hz", veh,
+             mt->speed, road, rc_weighting_markups[w], f1, f2);
+  else if (!mt->vehicle[0] && mt->road[0])
+    snprintf(mt->subtitle, sizeof mt->subtitle, "%s · the road alone: no vehicle, "
+             "unweighted%s%s", road, fit ? " · " : "", fit ? fit : "");
+  else {
+    rc_fig_verbatim(file, sizeof file, o->table);
+    snprintf(mt->subtitle, sizeof mt->subtitle, "from %s (its run's vehicle and road not "
+             "recorded)", file);
+  }
+  rc_provenance *pv = malloc(sizeof *pv);
+  rc_params none;
+  rc_params_default(&none);
+  if (!pv) {
+    snprintf(mt->footer, sizeof mt->footer, "ridecomfort %s", PACKAGE_VERSION);
+    return;
+  }
+  rc_provenance_init(pv, o->argc, o->argv, &none);
+  snprintf(pv->params_sha256, sizeof pv->params_sha256, "%.64s",
+           mt->hash[0] ? mt->hash : "not recorded");
+  size_t n = rc_provenance_line(mt->footer, sizeof mt->footer, pv);
+  if (mt->command[0] && n < sizeof mt->footer)
+    snprintf(mt->footer + n, sizeof mt->footer - n, " | data: %s", mt->command);
+  free(pv);
+}
 
 static const char road_plot_usage[] =
     "Usage: ridecomfort plot drive --table FILE.csv -o IMAGE [--size WxH] [--keep-script]\n"
@@ -86,20 +147,16 @@ static size_t decimate(const double *x, const double *y, size_t n, double *dx, d
   return m;
 }
 
-/* "# event SPEC front T s rear T s" lines of a drive file. */
-static size_t read_events(const char *path, char (*spec)[64], double *front, double *rear)
+/* "# event SPEC front T s rear T s" lines of a drive file's text. */
+static size_t read_events(const char *text, char (*spec)[64], double *front, double *rear)
 {
-  size_t len, n = 0;
-  char *text = rc_read_file(path, &len);
-  for (char *line = text; text && line && *line && n < MAX_EVENTS;) {
-    char *next = strchr(line, '\n');
-    if (next)
-      *next++ = '\0';
+  size_t n = 0;
+  for (const char *line = text; line && *line && n < MAX_EVENTS;) {
     if (sscanf(line, "# event %63s front %lf s rear %lf s", spec[n], &front[n], &rear[n]) == 3)
       ++n;
-    line = next;
+    line = strchr(line, '\n');
+    line = line ? line + 1 : NULL;
   }
-  free(text);
   return n;
 }
 
@@ -113,7 +170,8 @@ static int draw(rc_plot_figure *fig, const road_plot_opts *o)
   return RC_EXIT_OK;
 }
 
-static int plot_drive(const road_plot_opts *o, const rc_csv *t, rc_plot_format format)
+static int plot_drive(const road_plot_opts *o, const rc_csv *t, const char *text,
+                      rc_plot_format format)
 {
   double *time = NULL, *col[4] = {NULL, NULL, NULL, NULL};
   static const char *const names[4] = {"seat_w", "rail_w", "seat_rms", "rail_rms"};
@@ -133,7 +191,7 @@ static int plot_drive(const road_plot_opts *o, const rc_csv *t, rc_plot_format f
   if (rc == RC_EXIT_OK) {
     char spec[MAX_EVENTS][64], title[MAX_EVENTS][96], mtvv_text[2][64];
     double front[MAX_EVENTS], rear[MAX_EVENTS];
-    size_t ne = read_events(o->table, spec, front, rear);
+    size_t ne = read_events(text, spec, front, rear);
     rc_plot_series series[4];
     rc_plot_rule rules[2 * MAX_EVENTS + 2];
     rc_plot_label labels[MAX_EVENTS + 2];
@@ -206,11 +264,21 @@ static int plot_drive(const road_plot_opts *o, const rc_csv *t, rc_plot_format f
     rc_plot_figure fig;
     rc_plot_figure_init(&fig, format, o->width ? o->width : 1100, o->height ? o->height : 800);
     fig.comment = "ridecomfort plot drive";
+    road_meta *mt = malloc(sizeof *mt);
+    char fig_title[sizeof mt->subtitle + 96];
+    if (mt) {
+      read_meta(o, text, NULL, mt);
+      snprintf(fig_title, sizeof fig_title, "Drive: seat and seat-rail acceleration against time\n%s",
+               mt->subtitle);
+      fig.title = fig_title;
+      fig.footer = mt->footer;
+    }
     fig.rows = 2;
     fig.cols = 1;
     fig.panels = p;
     fig.n_panels = 2;
     rc = draw(&fig, o);
+    free(mt);
   }
   free(time);
   for (int k = 0; k < 4; ++k)
@@ -220,7 +288,8 @@ static int plot_drive(const road_plot_opts *o, const rc_csv *t, rc_plot_format f
   return rc;
 }
 
-static int plot_profile(const road_plot_opts *o, const rc_csv *t, rc_plot_format format)
+static int plot_profile(const road_plot_opts *o, const rc_csv *t, const char *text,
+                        rc_plot_format format)
 {
   double *n = NULL, *left = NULL, *right = NULL;
   int rc = column(t, o->table, "n", &n) || column(t, o->table, "left", &left) ||
@@ -263,7 +332,20 @@ static int plot_profile(const road_plot_opts *o, const rc_csv *t, rc_plot_format
     }
     rc_plot_panel p;
     rc_plot_panel_init(&p);
+    road_meta *mt = malloc(sizeof *mt);
+    char title[sizeof mt->subtitle + 96], fit[96];
+    double n1, n2;
+    const char *fit_line = text ? strstr(text, "# fit over ") : NULL;
+    const int has_fit = fit_line && sscanf(fit_line, "# fit over %lf-%lf", &n1, &n2) == 2;
+    if (has_fit)
+      snprintf(fit, sizeof fit, "fit %.3g–%.3g cycle/m", n1, n2);
     p.title = "Road profile PSD against the ISO 8608 classes";
+    if (mt) {
+      read_meta(o, text, has_fit ? fit : NULL, mt);
+      snprintf(title, sizeof title, "Road profile PSD against the ISO 8608 classes\n%s",
+               mt->subtitle);
+      p.title = title;
+    }
     p.xlabel = "Spatial frequency n (cycle/m)";
     p.ylabel = "G_d(n) (m³, per cycle/m)";
     p.logx = p.logy = 1;
@@ -288,9 +370,11 @@ static int plot_profile(const road_plot_opts *o, const rc_csv *t, rc_plot_format
     rc_plot_figure fig;
     rc_plot_figure_init(&fig, format, o->width ? o->width : 900, o->height ? o->height : 650);
     fig.comment = "ridecomfort plot profile";
+    fig.footer = mt ? mt->footer : NULL;
     fig.panels = &p;
     fig.n_panels = 1;
     rc = draw(&fig, o);
+    free(mt);
   }
   free(n);
   free(left);
@@ -300,7 +384,7 @@ static int plot_profile(const road_plot_opts *o, const rc_csv *t, rc_plot_format
 
 int rc_plot_road(int argc, char **argv)
 {
-  road_plot_opts o = {0};
+  road_plot_opts o = {.argc = argc, .argv = argv};
   const char *kind = NULL;
   for (int i = 1; i < argc; ++i) {
     int bad = 0;
@@ -355,8 +439,11 @@ int rc_plot_road(int argc, char **argv)
   rc_csv t;
   if (rc_csv_read(o.table, &t))
     return RC_EXIT_USAGE;
-  int rc = !strcmp(kind, "drive") ? plot_drive(&o, &t, (rc_plot_format)format)
-                                  : plot_profile(&o, &t, (rc_plot_format)format);
+  size_t length;
+  char *text = rc_read_file(o.table, &length);   /* its comment lines: events, record */
+  int rc = !strcmp(kind, "drive") ? plot_drive(&o, &t, text, (rc_plot_format)format)
+                                  : plot_profile(&o, &t, text, (rc_plot_format)format);
+  free(text);
   rc_csv_free(&t);
   return rc;
 }

@@ -10,6 +10,7 @@
 #include "cli_io.h"
 #include "cli_road.h"
 #include "fourposter.h"
+#include "provenance.h"
 
 static const char profile_usage[] =
     "Usage: ridecomfort profile [OPTION]... [-o FILE.csv]\n"
@@ -220,14 +221,18 @@ static void print_report(const profile_options *o, const rc_cli_model *m, const 
            rc_iri_spectral(m->cond.gd0, m->cond.waviness, 0.011, 2.83));
 }
 
-static int write_psd(const profile_options *o, const profile_run *r)
+static int write_psd(const profile_options *o, const rc_cli_model *m, const profile_run *r)
 {
   rc_buf b = {0};
+  char road[256];
+  rc_cli_road_describe(&o->road, m, road, sizeof road);
   rc_buf_printf(&b, "# ridecomfort %s profile: Welch PSD, Hann, %zu-sample segments (%g m), "
                 "75 %% overlap, %zu segments\n", PACKAGE_VERSION, r->nseg,
                 (double)r->nseg * r->prof.dx, r->K);
   rc_buf_printf(&b, "# fit over %.6g-%.6g cycle/m: left G_d(n0) %.6g m^3 w %.6g; right G_d(n0) "
                 "%.6g m^3 w %.6g\n", r->fit_lo, r->fit_hi, r->gd0[0], r->w[0], r->gd0[1], r->w[1]);
+  /* plot profile's title and footer (issue 15): a road, no vehicle or weighting */
+  rc_provenance_data_lines(&b, o->argc, o->argv, m, NULL, road);
   rc_buf_puts(&b, "# n in cycle/m; PSD in m^3 (m^2 per cycle/m)\nn,left,right\n");
   for (size_t k = 1; k < r->nb; ++k)
     rc_buf_printf(&b, "%.9g,%.9g,%.9g\n", r->n_cpm[k], r->psd[0][k], r->psd[1][k]);
@@ -281,7 +286,7 @@ int rc_cmd_profile(int argc, char **argv)
   if (status == RC_EXIT_OK)
     status = analyse(&o, &r);
   if (status == RC_EXIT_OK && o.out_path)
-    status = write_psd(&o, &r);
+    status = write_psd(&o, &m, &r);
   if (status == RC_EXIT_OK && o.profile_out)
     status = write_profile(&o, &m, &r);
   if (status == RC_EXIT_OK)

@@ -134,3 +134,53 @@ const char *rc_provenance_vehicle(char *buf, size_t n, const rc_cli_model *m)
     snprintf(buf + used, n - used, " (modified)");
   return buf;
 }
+
+/* "# key: value\n", control characters (a newline in a file name) as '?'. */
+static void data_line(rc_buf *b, const char *key, const char *value)
+{
+  rc_buf_printf(b, "# %s: ", key);
+  for (const char *s = value; *s; ++s)
+    rc_buf_add(b, (unsigned char)*s < 0x20 || *s == 0x7f ? "?" : s, 1);
+  rc_buf_puts(b, "\n");
+}
+
+void rc_provenance_data_lines(rc_buf *b, int argc, char *const *argv, const rc_cli_model *m,
+                              const char *vehicle, const char *road)
+{
+  char num[2 * RC_NUM_SIZE + 2], hash[65];
+  if (vehicle)
+    data_line(b, "vehicle", vehicle);
+  data_line(b, "speed_kmh", rc_num(num, m->cond.speed_kmh));
+  data_line(b, "road", road);
+  if (vehicle) {
+    data_line(b, "weighting", rc_weighting_names[m->cond.weighting]);
+    char f2[RC_NUM_SIZE];
+    rc_num(num, m->cond.f1);
+    snprintf(num + strlen(num), sizeof num - strlen(num), " %s", rc_num(f2, m->cond.f2));
+    data_line(b, "band_hz", num);
+  }
+  if (rc_provenance_params_hash(&m->params, hash) == 0)
+    data_line(b, "params_sha256", hash);
+  rc_provenance *pv = malloc(sizeof *pv);
+  if (pv) {
+    command_line(pv, argc, argv);
+    data_line(b, "command", pv->command);
+    free(pv);
+  }
+}
+
+int rc_provenance_data_value(const char *text, const char *key, char *buf, size_t size)
+{
+  const size_t n = strlen(key);
+  buf[0] = '\0';
+  for (const char *line = text; line && *line; line = strchr(line, '\n'), line = line ? line + 1 : NULL) {
+    if (line[0] != '#' || line[1] != ' ' || strncmp(line + 2, key, n) || line[2 + n] != ':' ||
+        line[3 + n] != ' ')
+      continue;
+    const char *v = line + 4 + n;
+    size_t len = strcspn(v, "\r\n");
+    snprintf(buf, size, "%.*s", (int)len, v);
+    return 0;
+  }
+  return -1;
+}

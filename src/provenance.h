@@ -48,4 +48,20 @@ size_t rc_provenance_line(char *buf, size_t n, const rc_provenance *p);
  * --level changed it. Returns buf. */
 const char *rc_provenance_vehicle(char *buf, size_t n, const rc_cli_model *m);
 
+/* The lines a data file carries for the figure a later `plot drive` or `plot profile`
+ * draws from it (issue 15), each "# key: value" with control characters as '?':
+ *   # vehicle: suv.params          (when vehicle is not NULL; then weighting, band too)
+ *   # speed_kmh: 36
+ *   # road: flat road
+ *   # weighting: wb
+ *   # band_hz: 0.5 80
+ *   # params_sha256: 8fc4...       (rc_provenance_params_hash of m->params)
+ *   # command: ridecomfort drive --speed 36 -o b.csv
+ * No date: a file written twice by the same command is the same file. */
+void rc_provenance_data_lines(rc_buf *b, int argc, char *const *argv, const rc_cli_model *m,
+                              const char *vehicle, const char *road);
+/* The value of `# key: value` in a data file's text (the first such line), into
+ * buf; 0, or -1 when there is none (buf is then ""). */
+int rc_provenance_data_value(const char *text, const char *key, char *buf, size_t size);
+
 #endif

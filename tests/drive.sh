@@ -42,7 +42,7 @@ grep -v '^#' psd.csv | head -1 | grep -qx 'n,left,right'; ok $? "PSD CSV: n,left
 
 # The same seed gives the same road; another seed another.
 "$rc" drive --duration 5 --seed 7 -o s7.csv >/dev/null && "$rc" drive --duration 5 --seed 7 -o s7b.csv >/dev/null
-cmp -s s7.csv s7b.csv; ok $? "--seed: reproducible"
+grep -v "^# command: " s7.csv >s7.data; grep -v "^# command: " s7b.csv | cmp -s - s7.data; ok $? "--seed: reproducible (all but the command line, whose -o differs)"
 "$rc" drive --duration 5 --seed 8 -o s8.csv >/dev/null; ! cmp -s s7.csv s8.csv; ok $? "another seed, another road"
 
 # Bad input

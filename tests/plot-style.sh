@@ -231,6 +231,28 @@ expect_error "a name over 64 bytes" "^ridecomfort: long.params:1: name: empty, o
   plot psd -p long.params -o fail.png
 [ ! -e fail.png ]; ok $? "no image from a refused name"
 
+# ---------------------------------------------------------------- drive and profile figures
+# They chart a CSV: drive -o and profile -o record the vehicle, speed, road,
+# weighting, band, parameter hash and command for the figure's title and footer.
+dsha=$("$rc" params -p named.params --dump | awk '!/^#/ && NF && $1 != "name" {print $1 "=" $3}' | sha256sum | cut -c1-16)
+"$rc" drive -p named.params --speed 36 --event bump:0.05:0.5@5 --weighting wk -o drv.csv >/dev/null &&
+  "$rc" plot drive --table drv.csv -o drv.png --keep-script 2>err
+ok $? "plot drive of a named vehicle $(cat err)"
+titles drv.gp | grep -qF "Van #2 \"long\" wheelbase · 36 km/h · flat road · W_k · 0.5–80 Hz"
+ok $? "plot drive: the title names vehicle, speed, road, weighting and band"
+grep -q "^set label 1000 'ridecomfort [0-9.]* | [-0-9: ]* UTC | params sha256 $dsha | ridecomfort plot drive --table drv.csv -o drv.png --keep-script | data: ridecomfort drive -p named.params --speed 36 " drv.gp
+ok $? "plot drive: the footer, with the drive's parameter hash ($dsha) and its command"
+"$rc" profile --road D --seed 3 -o prf.csv >/dev/null && "$rc" plot profile --table prf.csv -o prf.png --keep-script 2>err
+ok $? "plot profile $(cat err)"
+titles prf.gp | grep -q "class D), w 2, .*seed 3 ·.*no vehicle, unweighted · fit 0.0195–2.83 cycle/m"
+ok $? "plot profile: the title names the road, says no vehicle and no weighting, and the fit band"
+grep -q "^set label 1000 'ridecomfort [0-9.]* | .* | params sha256 $dsha | ridecomfort plot profile --table prf.csv .* | data: ridecomfort profile --road D" prf.gp
+ok $? "plot profile: the footer, with the profile command"
+grep -v '^#' drv.csv >old.csv
+"$rc" plot drive --table old.csv -o old.png --keep-script && titles old.gp | grep -q "from old.csv (its run''s vehicle and road not recorded)" &&
+  grep -q "params sha256 not reco" old.gp
+ok $? "plot drive of a file without the record says so"
+
 # ---------------------------------------------------------------- provenance
 SOURCE_DATE_EPOCH=86400 "$rc" plot psd -o prov.png --keep-script --speed 70
 # the report's provenance line (rc_provenance_line); the hash is SHA-256 of the
