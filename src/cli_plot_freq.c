@@ -36,6 +36,41 @@ static void psd_curve(const rc_modal *md, const rc_conditions *c, rc_output out,
   }
 }
 
+/* The mode labels' heights (graph y) on the PSD panel: labels whose text would run
+ * into each other on the log frequency axis are stacked a row higher
+ * (rc_plot_label_rows). A label starts RC_FIG_MARK_OFFSET above its mode and is its
+ * shown characters 0.6 of its font wide. The frame is the figure less margins of
+ * RC_FIG_MARGIN_CHARS characters across (y label and tics on the left; the
+ * cumulative axis on the right: 10 and 21 measured at 900x620) and
+ * RC_FIG_MARGIN_LINES lines down (title, a key of up to six rows, tics, x label,
+ * footer): a little smaller than gnuplot draws it at 900x620 and 480x360, so the
+ * estimate errs towards more room. Rows are 1.6 lines apart, at least 0.055 of the
+ * frame, the first a row above the band names at 0.04. */
+#define RC_FIG_MARK_OFFSET 1.03
+#define RC_FIG_MARK_SCALE 0.8
+#define RC_FIG_MARGIN_CHARS 32
+#define RC_FIG_MARGIN_LINES 16
+static void mark_label_heights(const rc_plot_figure *fig, const rc_conditions *c,
+                               const rc_psd_breakdown *pb, double *y)
+{
+  const double main_font = fig->font_size > 0 ? fig->font_size : 12;
+  const double font = main_font * RC_FIG_MARK_SCALE;
+  const double points = fig->format == RC_PLOT_SVG ? 1 / 1.25 : 1;   /* per pixel */
+  const double frame_w = fmax(50, fig->width * points - RC_FIG_MARGIN_CHARS * 0.6 * main_font);
+  const double frame_h = fmax(50, fig->height * points - RC_FIG_MARGIN_LINES * 1.25 * main_font);
+  const double decades_per_point = log10(c->f2 / c->f1) / frame_w;
+  double start[RC_PSD_MARKS], width[RC_PSD_MARKS];
+  size_t row[RC_PSD_MARKS];
+  for (size_t k = 0; k < pb->n_marks; ++k) {
+    start[k] = log10(pb->mark_hz[k] * RC_FIG_MARK_OFFSET);
+    width[k] = (double)rc_plot_shown_chars(pb->mark_text[k]) * 0.6 * font * decades_per_point;
+  }
+  rc_plot_label_rows(start, width, pb->n_marks, 0.6 * font * decades_per_point, row);
+  const double step = fmax(0.055, 1.6 * font / frame_h);
+  for (size_t k = 0; k < pb->n_marks; ++k)
+    y[k] = 0.04 + step * (double)(row[k] + 1);
+}
+
 /* psd --breakdown (issue 15, cli_plot_breakdown.c): the bands shaded and named at
  * the foot, the modes holding most of the seat's mean square marked, the cumulative
  * r.m.s. on the right-hand axis, long-dashed (seat) and dash-dot-dotted (rail): no
@@ -51,10 +86,12 @@ static int psd_breakdown(rc_fig_canvas *cv, rc_fig_engine *e, rc_plot_panel *p, 
   p->bands = pb->bands, p->n_bands = pb->n_bands;
   for (size_t k = 0; k < pb->n_bands; ++k)
     rc_fig_label(cv, pb->band_text[k], pb->band_mid[k], 0.04, RC_PLOT_GRAPH_Y, 0)->scale = 0.8;
+  double y[RC_PSD_MARKS];
+  mark_label_heights(&cv->fig, &e->o->m.cond, pb, y);
   for (size_t k = 0; k < pb->n_marks; ++k) {
     rc_fig_rule(cv, pb->mark_hz[k], 1, RC_PLOT_GREY, RC_PLOT_DOTTED, 1.2);
-    rc_fig_label(cv, pb->mark_text[k], pb->mark_hz[k] * 1.03, 0.10 + 0.055 * (double)k,
-                 RC_PLOT_GRAPH_Y, -1)->scale = 0.8;
+    rc_fig_label(cv, pb->mark_text[k], pb->mark_hz[k] * RC_FIG_MARK_OFFSET, y[k],
+                 RC_PLOT_GRAPH_Y, -1)->scale = RC_FIG_MARK_SCALE;
   }
   static const rc_plot_color col[2] = {RC_PLOT_BLUE, RC_PLOT_VERMILLION};
   static const int dash[2] = {RC_PLOT_LONGDASH, RC_PLOT_DASHDOTDOT};

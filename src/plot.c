@@ -522,7 +522,9 @@ static void put_title(rc_buf *b, const rc_plot_figure *fig, const char *what, co
 /* The footer's characters a line (its font is 0.68 of the figure's), and its lines. */
 static size_t footer_columns(const rc_plot_figure *fig)
 {
-  return rc_plot_title_columns(fig->format, fig->width, font_size(fig) * 0.68);
+  /* 5 % short of the average glyph's estimate: a footer is mostly lower case and
+   * digits, a little wider on average than 0.6 of the font */
+  return rc_plot_title_columns(fig->format, fig->width * 0.95, font_size(fig) * 0.68);
 }
 
 static size_t footer_lines(const rc_plot_figure *fig)
@@ -922,4 +924,35 @@ void rc_plot_wrap(rc_buf *out, const char *text, size_t columns)
     line += shown;
     p += spaces + word;
   }
+}
+
+size_t rc_plot_shown_chars(const char *markup)
+{
+  return shown_length(markup, strlen(markup));
+}
+
+size_t rc_plot_label_rows(const double *start, const double *width, size_t n, double gap,
+                          size_t *row)
+{
+  size_t order[RC_PLOT_ROW_LABELS], rows = 0;
+  double row_end[RC_PLOT_ROW_LABELS];
+  if (n > RC_PLOT_ROW_LABELS)
+    n = RC_PLOT_ROW_LABELS;
+  for (size_t k = 0; k < n; ++k) {   /* insertion sort by start: n is a handful */
+    size_t j = k;
+    for (; j > 0 && start[order[j - 1]] > start[k]; --j)
+      order[j] = order[j - 1];
+    order[j] = k;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const size_t k = order[i];
+    size_t r = 0;
+    while (r < rows && start[k] < row_end[r] + gap)
+      ++r;
+    if (r == rows)
+      ++rows;
+    row_end[r] = start[k] + width[k];
+    row[k] = r;
+  }
+  return rows;
 }

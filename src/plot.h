@@ -211,6 +211,18 @@ int rc_plot_script(const rc_plot_figure *fig, const char *output, rc_buf *out);
 size_t rc_plot_title_columns(rc_plot_format format, double width, double font_size);
 void rc_plot_wrap(rc_buf *out, const char *text, size_t columns);
 
+/* Characters of markup as the reader sees them (UTF-8 sequences one, _ ^ { } none). */
+size_t rc_plot_shown_chars(const char *markup);
+
+/* Rows for labels along an axis, so that none covers another (issue 15): label k
+ * spans start[k] to start[k] + width[k] (in the axis's own measure: decades of a log
+ * axis); taken in order of start, each goes into the lowest row whose last label
+ * ends at least `gap` before it starts, else a new row. row[k] gets its row (0 the
+ * lowest); returns the rows used. At most RC_PLOT_ROW_LABELS labels. */
+#define RC_PLOT_ROW_LABELS 16
+size_t rc_plot_label_rows(const double *start, const double *width, size_t n, double gap,
+                          size_t *row);
+
 /* "figs/a.png" -> "figs/a.gp": the script's name beside an image. malloc'd; NULL when
  * out of memory. */
 char *rc_plot_script_name(const char *image_path);

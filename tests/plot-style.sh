@@ -37,6 +37,8 @@ same_style() {
 }
 # the title text of a script (set title, or a multiplot's), newlines as \012
 titles() { grep -E "^set (title|multiplot .* title) " "$1"; }
+# the footer of a script, its wrapped lines joined again by the space the wrap dropped
+footer() { grep '^set label 1000 ' "$1" | sed "s/'\.\"\\\\012\"\.'/ /g"; }
 
 "$rc" params --dump >my_van.params || exit 1
 veh="-p my_van.params --road C --weighting wk"
@@ -213,6 +215,30 @@ expect_error "--output: five curves" "^ridecomfort: --output: 5 outputs; a PSD f
   plot psd --output travel_1,travel_2,travel_3,travel_4,cushion -o fail.png
 [ ! -e fail.png ]; ok $? "no image from a refused --output"
 
+# ---------------------------------------------------------------- psd --breakdown: mode labels
+# A vehicle whose roll and pitch modes lie 2 % apart (1.57 and 1.60 Hz): their labels
+# would run into each other on the frequency axis. A label starts 3 % above its mode
+# and is its characters 0.6 of its 9.6 pt font wide; the frame is at least 900 less
+# 32 characters of 7.2 pt wide (670 pt, over log10(80/0.5) decades). Labels in one
+# row must stand a label's width and half a character apart; rows 0.055 apart.
+printf 'I_bx = 1010\nd_d = 0.8\n' >close.params
+"$rc" plot psd --breakdown -p close.params --speed 90 --coherence 0.2 -o close.png --keep-script
+grep "^set label '[0-9.]* Hz .* %' at first " close.gp |
+  sed "s/^set label '\(.*\)' at first \([0-9.e+-]*\), graph \([0-9.e+-]*\) .*/\2 \3 \1/" >marks
+awk '{ t = $0; sub(/^[^ ]* [^ ]* /, "", t); gsub(/[_{}^]/, "", t)
+       dec = log(80 / 0.5) / log(10) / (900 - 32 * 0.6 * 12)
+       print log($1) / log(10), $2, length(t) * 0.6 * 9.6 * dec, 0.5 * 0.6 * 9.6 * dec }' marks | sort -g >spans
+awk '{ x[NR] = $1; y[NR] = $2; w[NR] = $3; g = $4 }
+     END { close_pair = 0
+           for (i = 1; i <= NR; i++) for (j = i + 1; j <= NR; j++) {
+             same = y[i] - y[j] < 1e-9 && y[j] - y[i] < 1e-9
+             if (same && x[j] - x[i] < w[i] + g) bad = 1
+             if (!same && y[i] - y[j] < 0.055 - 1e-9 && y[j] - y[i] < 0.055 - 1e-9) bad = 1
+             if (x[j] - x[i] < log(1.05) / log(10) && !same) close_pair = 1
+           }
+           exit bad || !close_pair || NR != 3 }' spans
+ok $? "psd --breakdown: mode labels 2 % apart are stacked, the others a label's width apart ($(tr '\n' ';' <marks))"
+
 # ---------------------------------------------------------------- the vehicle's name
 { printf 'name = "Van #2 \\"long\\" wheelbase"   # the name\n'; cat my_van.params; } >named.params
 "$rc" plot psd -o named.png --keep-script -p named.params 2>err; ok $? "a named vehicle draws $(cat err)"
@@ -240,13 +266,13 @@ dsha=$("$rc" params -p named.params --dump | awk '!/^#/ && NF && $1 != "name" {p
 ok $? "plot drive of a named vehicle $(cat err)"
 titles drv.gp | grep -qF "Van #2 \"long\" wheelbase · 36 km/h · flat road · W_k · 0.5–80 Hz"
 ok $? "plot drive: the title names vehicle, speed, road, weighting and band"
-grep -q "^set label 1000 'ridecomfort [0-9.]* | [-0-9: ]* UTC | params sha256 $dsha | ridecomfort plot drive --table drv.csv -o drv.png --keep-script | data: ridecomfort drive -p named.params --speed 36 " drv.gp
+footer drv.gp | grep -q "^set label 1000 'ridecomfort [0-9.]* | [-0-9: ]* UTC | params sha256 $dsha | ridecomfort plot drive --table drv.csv -o drv.png --keep-script | data: ridecomfort drive -p named.params --speed 36 "
 ok $? "plot drive: the footer, with the drive's parameter hash ($dsha) and its command"
 "$rc" profile --road D --seed 3 -o prf.csv >/dev/null && "$rc" plot profile --table prf.csv -o prf.png --keep-script 2>err
 ok $? "plot profile $(cat err)"
 titles prf.gp | grep -q "class D), w 2, .*seed 3 ·.*no vehicle, unweighted · fit 0.0195–2.83 cycle/m"
 ok $? "plot profile: the title names the road, says no vehicle and no weighting, and the fit band"
-grep -q "^set label 1000 'ridecomfort [0-9.]* | .* | params sha256 $dsha | ridecomfort plot profile --table prf.csv .* | data: ridecomfort profile --road D" prf.gp
+footer prf.gp | grep -q "^set label 1000 'ridecomfort [0-9.]* | .* | params sha256 $dsha | ridecomfort plot profile --table prf.csv .* | data: ridecomfort profile --road D --seed 3 -o prf.csv'"
 ok $? "plot profile: the footer, with the profile command"
 grep -v '^#' drv.csv >old.csv
 "$rc" plot drive --table old.csv -o old.png --keep-script && titles old.gp | grep -q "from old.csv (its run''s vehicle and road not recorded)" &&
