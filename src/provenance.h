@@ -43,9 +43,10 @@ int rc_provenance_params_hash(const rc_params *params, char hex[65]);
  * NUL-terminated, and returns the length it needed, as snprintf does. */
 size_t rc_provenance_line(char *buf, size_t n, const rc_provenance *p);
 
-/* The vehicle's name for titles: the parameter files' base names without ".params"
- * joined by " + ", "default vehicle" without a file; " (modified)" when --set or
- * --level changed it. Returns buf. */
+/* The vehicle's name for titles: the files' `name =` entry when one gives it, else
+ * the parameter files' base names without ".params" joined by " + ", "default
+ * vehicle" without a file; " (modified)" when --set or --level changed it. Returns
+ * buf. */
 const char *rc_provenance_vehicle(char *buf, size_t n, const rc_cli_model *m);
 
 /* The lines a data file carries for the figure a later `plot drive` or `plot profile`
