@@ -175,6 +175,7 @@ static void fill_regular(rc_design *d, const int *basic_of_col, const uint32_t *
 rc_status rc_design_full(const char *const *names, size_t n, rc_design **out,
                          rc_design_error *err)
 {
+  *out = NULL;
   if (n == 0 || n > MAX_BASIC) {
     set_error(err, RC_ERR_RANGE, "", 0);
     return RC_ERR_RANGE;
@@ -302,6 +303,7 @@ static rc_status split_generators(const char *text, generator *g, size_t max, si
 rc_status rc_design_fractional(const char *const *names, size_t n, const char *generators,
                                rc_design **out, rc_design_error *err)
 {
+  *out = NULL;
   if (n == 0 || n > RC_DOE_MAX_COLS) {
     set_error(err, RC_ERR_RANGE, "", 0);
     return RC_ERR_RANGE;
@@ -980,4 +982,11 @@ int rc_design_term_name(const rc_design *d, uint64_t term, char *buf, size_t siz
     n += snprintf(buf + off, size - off, "%s%s", n ? "*" : "", d->name[c]);
   }
   return n;
+}
+
+void rc_design_term_put(rc_sink *s, const rc_design *d, uint64_t term)
+{
+  for (size_t c = 0, n = 0; c < d->n_cols; ++c)
+    if (term >> c & 1)
+      rc_sink_printf(s, "%s%s", n++ ? "*" : "", d->name[c]);
 }
