@@ -249,6 +249,9 @@ ok $? "the name is not hashed: the same numbers, the same parameter hash"
 "$rc" params -p named.params --dump >named2.params && "$rc" params -p named2.params --dump | cmp -s - named2.params &&
   grep -qxF 'name  = "Van #2 \"long\" wheelbase"' named2.params
 ok $? "params --dump writes the name back, quoted, and it reads back the same"
+"$rc" optimize -p named.params --vary k_d --minimize seat -o best.params >/dev/null &&
+  grep -qxF 'name  = "Van #2 \"long\" wheelbase"' best.params
+ok $? "optimize -o writes the name into the best design's file"
 printf 'k_d = 30000\nname = tab\there\n' >tab.params
 expect_error "a control character in a name: file, line, field" "^ridecomfort: tab.params:2: name: a control character" \
   plot psd -p tab.params -o fail.png
