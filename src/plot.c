@@ -512,8 +512,10 @@ static void put_title(rc_buf *b, const rc_plot_figure *fig, const char *what, co
   }
   rc_buf wrapped;
   rc_buf_init(&wrapped);
+  /* 10 % short of the panel's width: gnuplot centres a title on the frame, which the
+   * margins push off the figure's centre (a long line ran past the edge) */
   rc_plot_wrap(&wrapped, text,
-               rc_plot_title_columns(fig->format, fig->width / (double)cols,
+               rc_plot_title_columns(fig->format, 0.9 * fig->width / (double)cols,
                                      font_size(fig) * scale));
   put_text_setting(b, what, wrapped.failed || !wrapped.data ? text : wrapped.data);
   rc_buf_free(&wrapped);
@@ -748,8 +750,9 @@ static void extra_lines(const rc_plot_figure *fig, double *tics, double *titles)
       continue;
     rc_buf w;
     rc_buf_init(&w);
-    rc_plot_wrap(&w, p->title, rc_plot_title_columns(fig->format, fig->width / (double)cols,
-                                                     font_size(fig)));
+    rc_plot_wrap(&w, p->title, rc_plot_title_columns(fig->format,
+                                                     0.9 * fig->width / (double)cols,
+                                                     font_size(fig)));   /* as put_title */
     double n = 0;
     for (const char *c = w.data; c && *c; ++c)
       n += *c == '\n';

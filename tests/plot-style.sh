@@ -273,7 +273,7 @@ footer drv.gp | grep -q "^set label 1000 'ridecomfort [0-9.]* | [-0-9: ]* UTC | 
 ok $? "plot drive: the footer, with the drive's parameter hash ($dsha) and its command"
 "$rc" profile --road D --seed 3 -o prf.csv >/dev/null && "$rc" plot profile --table prf.csv -o prf.png --keep-script 2>err
 ok $? "plot profile $(cat err)"
-titles prf.gp | grep -q "class D), w 2, .*seed 3 ·.*no vehicle, unweighted · fit 0.0195–2.83 cycle/m"
+titles prf.gp | sed "s/'\.\"\\\\012\"\.'/ /g" | grep -q "class D), w 2, .*seed 3 · the road alone: no vehicle, unweighted · fit 0.0195–2.83 cycle/m"
 ok $? "plot profile: the title names the road, says no vehicle and no weighting, and the fit band"
 footer prf.gp | grep -q "^set label 1000 'ridecomfort [0-9.]* | .* | params sha256 $dsha | ridecomfort plot profile --table prf.csv .* | data: ridecomfort profile --road D --seed 3 -o prf.csv'"
 ok $? "plot profile: the footer, with the profile command"
