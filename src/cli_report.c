@@ -266,7 +266,7 @@ static void emit_provenance(report_ctx *r)
   rc_doc_item(r->doc, "Command: `%s`", p->command);
   rc_doc_item(r->doc, "Parameter set: SHA-256 `%s` of its canonical text "
               "(`ridecomfort params --dump` with the same vehicle options, piped through "
-              "`awk '!/^#/ && NF {print $1 \"=\" $3}' | sha256sum`)", p->params_sha256);
+              "`awk '!/^#/ && NF && $1 != \"name\" {print $1 \"=\" $3}' | sha256sum`)", p->params_sha256);
   rc_doc_item(r->doc, "Date: %s", p->date);
 }
 
