@@ -136,7 +136,7 @@ EXTRA_DIST += tests/golden/figure.gp
 # ---------------------------------------------------------- workbench (T)
 # tui.c and its panels (tui_app.h) are the only files with curses; state, compute and format link without it.
 TUI_PURE = src/tui.h src/tui_state.c src/tui_compute.c src/tui_format.c src/tui_files.c
-src_ridecomfort_SOURCES += $(TUI_PURE) src/tui_app.h src/tui.c src/tui_ride.c src/tui_triangle.c src/tui_matrix.c src/tui_compare.c src/tui_optimize.c src/tui_event.c src/tui_audit.c src/tui_breakdown.c src/cli_tui.c
+src_ridecomfort_SOURCES += $(TUI_PURE) src/tui_app.h src/tui.c src/tui_ride.c src/tui_triangle.c src/tui_matrix.c src/tui_compare.c src/tui_optimize.c src/tui_event.c src/tui_audit.c src/tui_breakdown.c src/tui_sobol.c src/cli_tui.c
 TAP_C_TESTS += tests/test-tui
 tests_test_tui_SOURCES = tests/test-tui.c $(TUI_PURE)
 tests_test_tui_LDADD = $(TEST_LDADD)

@@ -547,7 +547,8 @@ static void draw(app *a)
   if (a->show_modes)
     draw_modes(a);
   else if (a->panel == RC_TUI_PANEL_MATRIX || a->panel == RC_TUI_PANEL_COMPARE ||
-           a->panel == RC_TUI_PANEL_EVENT || a->panel == RC_TUI_PANEL_BREAKDOWN) {
+           a->panel == RC_TUI_PANEL_EVENT || a->panel == RC_TUI_PANEL_BREAKDOWN ||
+           a->panel == RC_TUI_PANEL_SOBOL) {
     const rc_tui_rect *e = &a->lay.effects, *p = &a->lay.psd;
     const rc_tui_rect both = {e->y, e->x, p->y + p->h - e->y, e->w};
     if (a->panel == RC_TUI_PANEL_MATRIX)
@@ -556,6 +557,8 @@ static void draw(app *a)
       rc_tui_draw_event(a, &both);
     else if (a->panel == RC_TUI_PANEL_BREAKDOWN)
       rc_tui_draw_breakdown(a, &both);
+    else if (a->panel == RC_TUI_PANEL_SOBOL)
+      rc_tui_draw_sobol(a, &both);
     else
       rc_tui_draw_compare(a, &both);
   } else {
@@ -642,7 +645,7 @@ static int read_key(app *a)
     const int k = getch();
     if (k != ERR)
       return k;
-    const int news = a->idle_poll ? rc_tui_audit_poll(a) : 0;
+    const int news = a->idle_poll ? rc_tui_background_poll(a) : 0;
     if (news) {
       a->background_final = news == 2;
       return KEY_BACKGROUND;
@@ -1514,6 +1517,8 @@ static const binding bindings[] = {
     {{'D'}, "differences from pinned", act_pin_diff, NULL},
     {{'e'}, "drive a bump or pothole", rc_tui_act_event, NULL},
     {{'A'}, "audit the 32-run study", rc_tui_act_audit, NULL},
+    {{'S'}, "Sobol indices, in background", rc_tui_act_sobol, NULL},
+    {{KEY_ESC}, "cancel the Sobol study", rc_tui_act_sobol_cancel, NULL},
     {{' '}, "mark/unmark a factor for O", rc_tui_act_mark, NULL},
     {{'O'}, "optimize seat within limits", rc_tui_act_optimize, NULL},
     {{'s'}, "save a parameter file", act_save, "s save"},
@@ -1979,6 +1984,7 @@ int rc_tui_run(const rc_params *base, const rc_params *params, const rc_conditio
   rc_tui_optimize_free(a);
   rc_tui_event_free(a);
   rc_tui_audit_free(a);
+  rc_tui_sobol_free(a);
   rc_tui_breakdown_free(a);
   rc_tui_state_free(&a->st);
   rc_tui_model_free(a->model);

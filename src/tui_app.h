@@ -47,6 +47,7 @@ typedef enum {
   RC_TUI_PANEL_COMPARE,    /* the pinned designs beside the current one, there too */
   RC_TUI_PANEL_EVENT,      /* a bump or pothole driven in the time domain, there too */
   RC_TUI_PANEL_BREAKDOWN,  /* where a_w comes from, there too */
+  RC_TUI_PANEL_SOBOL,      /* Sobol indices of the 13 factors, there too */
   RC_TUI_N_PANELS
 } rc_tui_panel;
 
@@ -92,6 +93,7 @@ typedef struct app {
   rc_tui_event event;
   struct rc_tui_breakdown *breakdown;   /* the breakdown panel's numbers */
   struct rc_tui_audit_job *audit_job;   /* the fraction audit running in the background */
+  struct rc_tui_sobol *sobol;    /* the Sobol study: running, and its last result */
   bool idle_poll;                /* the main loop waits for a key: background news may show */
   bool background_final;         /* that news is the end of the work (logged) */
   int psd_resp;                  /* RC_TUI_SEAT or RC_TUI_RAIL */
@@ -174,5 +176,11 @@ void rc_tui_draw_breakdown(app *a, const rc_tui_rect *r);
 next_step rc_tui_act_audit(app *a);
 int rc_tui_audit_poll(app *a);   /* 0 nothing, 1 progress, 2 the verdict */
 void rc_tui_audit_free(app *a);
+/* tui_sobol.c: the Sobol study in the background, and its panel */
+next_step rc_tui_act_sobol(app *a);
+next_step rc_tui_act_sobol_cancel(app *a);
+void rc_tui_draw_sobol(app *a, const rc_tui_rect *r);
+int rc_tui_background_poll(app *a);   /* the audit's and the study's news: 0, 1 or 2 */
+void rc_tui_sobol_free(app *a);
 
 #endif
