@@ -141,7 +141,7 @@ TAP_C_TESTS += tests/test-tui
 tests_test_tui_SOURCES = tests/test-tui.c $(TUI_PURE)
 tests_test_tui_LDADD = $(TEST_LDADD)
 TAP_SHELL_TESTS += tests/tui.sh tests/tui-findings.sh tests/tui-panels.sh
-TAP_SHELL_TESTS += tests/tui-sobol.sh
+TAP_SHELL_TESTS += tests/tui-sobol.sh tests/tui-compare-png.sh
 EXTRA_DIST += tests/tui-lib.sh
 # Key-to-redraw benchmark (BENCHMARKS.md): replays a key script in tmux at 80x24.
 bench-tui: src/ridecomfort$(EXEEXT)

@@ -1416,13 +1416,11 @@ static next_step act_export(app *a)
                      msg, sizeof msg) != RC_EXIT_OK)
     rc_tui_tell(a, true, "%s", msg[0] ? msg : "plot export failed");
   else if (a->n_pins) {   /* the A/B comparison too */
-    char csv[1100];
-    snprintf(csv, sizeof csv, "%s/compare.csv", dir);
-    const int e = rc_tui_write_compare_csv(a, csv);
-    if (e)
-      rc_tui_tell(a, true, "%s: %s", csv, strerror(e));
+    if (rc_tui_export_compare(a, dir, msg, sizeof msg))
+      rc_tui_tell(a, true, "%s", msg);
     else
-      rc_tui_tell(a, false, "wrote %s/psd.png, pareto-seat.png, effects-seat.png, compare.csv", dir);
+      rc_tui_tell(a, false, "wrote %s/psd.png, pareto-seat.png, effects-seat.png, compare.csv, "
+                  "compare.png (.gp)", dir);
   } else
     rc_tui_tell(a, false, "wrote %s/psd.png, pareto-seat.png, effects-seat.png", dir);
   return NEXT_REDRAW;

@@ -159,6 +159,11 @@ void rc_tui_pins_free(app *a);
 void rc_tui_draw_compare(app *a, const rc_tui_rect *r);
 size_t rc_tui_pin_differences(app *a, char *lines, size_t max, size_t line_size);
 int rc_tui_write_compare_csv(app *a, const char *path);   /* 0 or an errno */
+/* compare.png: the seat PSDs of now and the pins overlaid (compare.gp kept); 0, or 1
+ * with msg */
+int rc_tui_write_compare_png(app *a, const char *path, char *msg, size_t size);
+/* compare.csv and compare.png into dir: 0, or 1 with msg */
+int rc_tui_export_compare(app *a, const char *dir, char *msg, size_t size);
 /* tui_optimize.c: the optimizer on the selected or marked factors */
 next_step rc_tui_act_mark(app *a);
 next_step rc_tui_act_optimize(app *a);

@@ -1,7 +1,8 @@
 /* A/B comparison (issue 16): up to three pinned designs (P pins the current one)
  * beside the current design, all at the current conditions, so that what differs is
  * the vehicle: the ride values and the triangle side by side (v), every parameter
- * that differs (D), and the comparison as CSV (written with the PNG export). */
+ * that differs (D), and the comparison as CSV and as a PNG of the seat PSDs overlaid
+ * (written with the PNG export). */
 #include <config.h>
 
 #include <errno.h>
@@ -9,7 +10,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli_figure_priv.h"
 #include "cli_io.h"
+#include "gnuplot.h"
 #include "tui_app.h"
 
 /* The quantities a column shows, each as the screen and the CSV name it. */
@@ -181,4 +184,108 @@ int rc_tui_write_compare_csv(app *a, const char *path)
   const int e = n < 4096 ? rc_write_atomic(path, csv, n) : ENOMEM;
   free(csv);
   return e;
+}
+
+/* ------------------------------------------------------------ compare.png */
+
+/* A pin's legend words: what differs from the current design, as a figure's
+ * baseline says it ("(k_d = 30000 instead of 39500)"). */
+static const char *pin_words(rc_fig_canvas *cv, rc_fig_opts *o, const rc_tui_pin *p)
+{
+  o->b.params = p->point.params;
+  const rc_fig_engine e = {.o = o};
+  const char *words = rc_fig_baseline_words(cv, &e);
+  const char *paren = strchr(words, '(');
+  return rc_fig_text(cv, "pin %s %s", p->label, paren ? paren : words);
+}
+
+/* The weighted seat PSD of one design at the conditions c, on the grid f. */
+static void seat_psd(const rc_modal *md, const rc_conditions *c, const double *f, double *y)
+{
+  for (size_t i = 0; i < RC_FIG_NF; ++i) {
+    const double g = rc_weighting_magnitude(c->weighting, f[i]);
+    y[i] = rc_eval_psd(md, c, RC_OUT_SEAT, f[i]) * g * g;
+  }
+}
+
+/* The figure on the canvas of plot's figures (cli_figure_priv.h), in their style
+ * (issue 15): a colour and a dash a design (markers would sit on each other: the
+ * curves share their grid), the current one wider, the legend above the frame,
+ * the title naming vehicle, speed, road, weighting and band, the provenance footer. */
+static void compare_figure(app *a, rc_fig_canvas *cv, rc_fig_opts *o)
+{
+  rc_cli_model *m = &o->m;
+  m->params = a->st.now.params;
+  m->cond = a->st.now.cond;
+  const char road = rc_road_class_of(m->cond.gd0);
+  snprintf(m->road, sizeof m->road, road ? "%c" : "custom", road);
+  if (a->file[0])
+    m->files[m->n_files++] = a->file;
+  const rc_conditions *c = &m->cond;
+  rc_plot_figure_init(&cv->fig, RC_PLOT_PNG, 900, 620);
+  cv->fig.comment = rc_fig_text(cv, "ridecomfort %s workbench compare", PACKAGE_VERSION);
+  rc_fig_provenance(cv->provenance, sizeof cv->provenance, 0, NULL, &m->params);
+  cv->fig.footer = cv->provenance;
+  const bool weighted = c->weighting != RC_WEIGHT_NONE;
+  rc_plot_panel *p = rc_fig_panel(
+      cv, rc_fig_titled(cv, rc_fig_text(cv, "Seat acceleration PSD (%s): now and the pinned designs",
+                                        weighted ? "weighted" : "unweighted"), m),
+      "Frequency (Hz)", "Acceleration PSD ((m/s²)²/Hz)");
+  rc_fig_log_axes(cv, p, c->f1, c->f2);
+  p->key = RC_PLOT_KEY_ABOVE;
+  double *f = cv->grid;
+  rc_fig_log_grid(c->f1, c->f2, f, RC_FIG_NF);
+  static const rc_plot_color color[1 + RC_TUI_MAX_PINS] = {RC_PLOT_BLUE, RC_PLOT_VERMILLION,
+                                                           RC_PLOT_GREEN, RC_PLOT_PURPLE};
+  static const int dash[1 + RC_TUI_MAX_PINS] = {RC_PLOT_SOLID, RC_PLOT_DASHED, RC_PLOT_DOTTED,
+                                                RC_PLOT_DASHDOT};
+  for (size_t k = 0; k <= a->n_pins; ++k) {
+    const rc_tui_pin *pin = k ? &a->pins[k - 1] : NULL;
+    double *y = rc_fig_curve(cv, NULL);
+    seat_psd(pin ? pin->modal : a->model->modal_now, c, f, y);
+    const double rms = pin ? pin->result.seat_rms : a->model->now.seat_rms;
+    rc_plot_series *sr = rc_fig_series(
+        cv, RC_PLOT_LINES, f, y, RC_FIG_NF, color[k], dash[k],
+        rc_fig_text(cv, "%s: %.4f m/s² r.m.s.", pin ? pin_words(cv, o, pin) : "now", rms));
+    sr->width = pin ? 1.6 : 2.4;
+  }
+  rc_fig_clip_log_y(p, 6);
+}
+
+/* compare.png, and its gnuplot script (compare.gp) to restyle and rerun: 0, or 1
+ * with a message. */
+int rc_tui_write_compare_png(app *a, const char *path, char *msg, size_t size)
+{
+  rc_tui_pins_compute(a);
+  for (size_t k = 0; k < a->n_pins; ++k)
+    if (!a->pins[k].valid) {
+      snprintf(msg, size, "pin %s could not be evaluated at these conditions", a->pins[k].label);
+      return 1;
+    }
+  rc_fig_canvas *cv = calloc(1, sizeof *cv);
+  rc_fig_opts *o = malloc(sizeof *o);
+  int rc = 1;
+  if (!cv || !o)
+    snprintf(msg, size, "out of memory");
+  else {
+    rc_fig_opts_init(o);
+    compare_figure(a, cv, o);
+    rc = rc_gnuplot_draw(&cv->fig, path, 1, msg, size);
+  }
+  free(cv);
+  free(o);
+  return rc;
+}
+
+int rc_tui_export_compare(app *a, const char *dir, char *msg, size_t size)
+{
+  char path[1100];
+  snprintf(path, sizeof path, "%s/compare.csv", dir);
+  const int e = rc_tui_write_compare_csv(a, path);
+  if (e) {
+    snprintf(msg, size, "%s: %s", path, strerror(e));
+    return 1;
+  }
+  snprintf(path, sizeof path, "%s/compare.png", dir);
+  return rc_tui_write_compare_png(a, path, msg, size);
 }
