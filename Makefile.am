@@ -147,7 +147,7 @@ EXTRA_DIST += tests/tui-lib.sh
 bench-tui: src/ridecomfort$(EXEEXT)
 	RC_BIN=src/ridecomfort$(EXEEXT) $(SHELL) $(srcdir)/tests/tui-bench.sh
 .PHONY: bench-tui
-EXTRA_DIST += tests/tui-bench.sh tests/tui-bench.keys tests/tui-bench-panels.keys
+EXTRA_DIST += tests/tui-bench.sh tests/tui-bench.keys tests/tui-bench-panels.keys tests/tui-bench-sobol.keys
 
 # ----------------------------------------- state space, 4-poster (S)
 src_librc_a_SOURCES += src/fourposter.h src/fourposter.c src/calibrate.h src/calibrate.c
