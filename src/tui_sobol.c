@@ -269,11 +269,15 @@ static int sobol_poll(app *a)
   return 2;
 }
 
+/* The audit's end first: its verdict is the message logged, and the study's news
+ * waits for the next poll (a quarter second) rather than overwrite it. */
 int rc_tui_background_poll(app *a)
 {
   const int audit = rc_tui_audit_poll(a);
+  if (audit == 2)
+    return audit;
   const int sobol = sobol_poll(a);
-  return audit > sobol ? audit : sobol;
+  return sobol ? sobol : audit;
 }
 
 /* ----------------------------------------------------------- the panel */

@@ -62,4 +62,22 @@ keys S
 wait_for '^Sobol panel hidden \(the study goes on\); S shows it *$'; ok $? "S hides the panel, the study going on"
 wait_for '│Main effects'; ok $? "the main effects are back in its place"
 keys Escape q y
+
+# the audit and the study at once: each one's end is said, and kept in the log
+fresh -- tui
+wait_for '^design factor '
+keys A
+wait_for '^audit: full factorial [0-9]+/8192 runs'
+keys S
+wait_for '│running: [0-9]+/7680 runs; Esc *$'; ok $? "S runs beside the audit (A)"
+i=0   # both ended: neither one's progress on the screen
+while [ $i -lt "$wait_ticks" ] && screen | grep -Eq '^audit: full factorial|^Sobol [0-9]+/|│running: '; do
+  sleep 0.1; i=$((i + 1))
+done
+[ $i -lt "$wait_ticks" ]; ok $? "both end"
+settle
+keys L
+wait_for 'at 60 km/h \(seat\),'; ok $? "the audit's verdict is in the log, not overwritten by the study's progress"
+wait_for 'Sobol N = 512 done in '; ok $? "and so is the study's end"
+keys q q
 done_testing
