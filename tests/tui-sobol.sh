@@ -70,11 +70,15 @@ keys A
 wait_for '^audit: full factorial [0-9]+/8192 runs'
 keys S
 wait_for '│running: [0-9]+/7680 runs; Esc *$'; ok $? "S runs beside the audit (A)"
-i=0   # both ended: neither one's progress on the screen
-while [ $i -lt "$wait_ticks" ] && screen | grep -Eq '^audit: full factorial|^Sobol [0-9]+/|│running: '; do
+# both ended: neither one's progress on the screen for a second (the one still
+# running shows its progress again within a quarter second of the other's end)
+i=0 quiet=0
+while [ $i -lt $((2 * wait_ticks)) ] && [ $quiet -lt 10 ]; do
+  if screen | grep -Eq '^audit: full factorial|^Sobol [0-9]+/|│running: '; then quiet=0
+  else quiet=$((quiet + 1)); fi
   sleep 0.1; i=$((i + 1))
 done
-[ $i -lt "$wait_ticks" ]; ok $? "both end"
+[ $quiet -ge 10 ]; ok $? "both end"
 settle
 keys L
 wait_for 'at 60 km/h \(seat\),'; ok $? "the audit's verdict is in the log, not overwritten by the study's progress"
