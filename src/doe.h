@@ -12,6 +12,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "buf.h"
 #include "rc.h"
 #include "response_table.h"
 
@@ -34,6 +35,13 @@ typedef struct {
   char (*name)[RC_DOE_NAME_MAX];   /* column names */
   rc_factor *factor;               /* column's model factor, RC_FACTOR_NONE when not one */
 } rc_design;
+
+/* Constructors come in two kinds, each in one style. Those that can fail only for
+ * memory (alloc, copy) return the design or NULL, as gsl_matrix_alloc does. Those
+ * that build a design from a specification (full, fractional, paper) can fail for
+ * what they are given: they return an rc_status, write the design to *out (NULL on
+ * failure) and, where a token can be at fault, name it in an rc_design_error. Every
+ * design is released with rc_design_free. */
 
 /* All levels -1, run[r] = r + 1, std unknown, names empty. n_cols <= RC_DOE_MAX_COLS. */
 rc_design *rc_design_alloc(size_t n_runs, size_t n_cols);
@@ -143,6 +151,8 @@ rc_status rc_design_aliases(const rc_design *d, rc_alias *out, size_t *n_chains)
 
 /* Term name into buf: "k_t", "k_t*c_sr", "k_t*k_sf*k_sr*k_d". Returns snprintf's count. */
 int rc_design_term_name(const rc_design *d, uint64_t term, char *buf, size_t size);
+/* The same name appended to a text (summaries, verdicts). */
+void rc_design_term_put(rc_sink *s, const rc_design *d, uint64_t term);
 
 /* ---------------------------------------------------------- running a study */
 
