@@ -176,13 +176,11 @@ static next_step act_export(app *a)
                      msg, sizeof msg) != RC_EXIT_OK)
     rc_tui_tell(a, true, "%s", msg[0] ? msg : "plot export failed");
   else if (a->n_pins) {   /* the A/B comparison too */
-    char csv[1100];
-    snprintf(csv, sizeof csv, "%s/compare.csv", dir);
-    const int e = rc_tui_write_compare_csv(a, csv);
-    if (e)
-      rc_tui_tell(a, true, "%s: %s", csv, strerror(e));
+    if (rc_tui_export_compare(a, dir, msg, sizeof msg))
+      rc_tui_tell(a, true, "%s", msg);
     else
-      rc_tui_tell(a, false, "wrote %s/psd.png, pareto-seat.png, effects-seat.png, compare.csv", dir);
+      rc_tui_tell(a, false, "wrote %s/psd.png, pareto-seat.png, effects-seat.png, compare.csv, "
+                  "compare.png (.gp)", dir);
   } else
     rc_tui_tell(a, false, "wrote %s/psd.png, pareto-seat.png, effects-seat.png", dir);
   return NEXT_REDRAW;
@@ -278,6 +276,8 @@ static const binding bindings[] = {
     {{'D'}, "differences from pinned", act_pin_diff, NULL},
     {{'e'}, "drive a bump or pothole", rc_tui_act_event, NULL},
     {{'A'}, "audit the 32-run study", rc_tui_act_audit, NULL},
+    {{'S'}, "Sobol indices, in background", rc_tui_act_sobol, NULL},
+    {{KEY_ESC}, "cancel the Sobol study", rc_tui_act_sobol_cancel, NULL},
     {{' '}, "mark/unmark a factor for O", rc_tui_act_mark, NULL},
     {{'O'}, "optimize seat within limits", rc_tui_act_optimize, NULL},
     {{'s'}, "save a parameter file", rc_tui_act_save, "s save"},
@@ -512,6 +512,7 @@ static void app_free(app *a)
   rc_tui_optimize_free(a);
   rc_tui_event_free(a);
   rc_tui_audit_free(a);
+  rc_tui_sobol_free(a);
   rc_tui_breakdown_free(a);
   rc_tui_state_free(&a->st);
   rc_tui_model_free(a->model);

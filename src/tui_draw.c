@@ -316,7 +316,8 @@ void rc_tui_draw_now(app *a)
   if (a->show_modes)
     draw_modes(a);
   else if (a->panel == RC_TUI_PANEL_MATRIX || a->panel == RC_TUI_PANEL_COMPARE ||
-           a->panel == RC_TUI_PANEL_EVENT || a->panel == RC_TUI_PANEL_BREAKDOWN) {
+           a->panel == RC_TUI_PANEL_EVENT || a->panel == RC_TUI_PANEL_BREAKDOWN ||
+           a->panel == RC_TUI_PANEL_SOBOL) {
     const rc_tui_rect *e = &a->lay.effects, *p = &a->lay.psd;
     const rc_tui_rect both = {e->y, e->x, p->y + p->h - e->y, e->w};
     if (a->panel == RC_TUI_PANEL_MATRIX)
@@ -325,6 +326,8 @@ void rc_tui_draw_now(app *a)
       rc_tui_draw_event(a, &both);
     else if (a->panel == RC_TUI_PANEL_BREAKDOWN)
       rc_tui_draw_breakdown(a, &both);
+    else if (a->panel == RC_TUI_PANEL_SOBOL)
+      rc_tui_draw_sobol(a, &both);
     else
       rc_tui_draw_compare(a, &both);
   } else {

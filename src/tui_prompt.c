@@ -81,7 +81,7 @@ int rc_tui_read_key(app *a)
     const int k = getch();
     if (k != ERR)
       return k;
-    const int news = a->idle_poll ? rc_tui_audit_poll(a) : 0;
+    const int news = a->idle_poll ? rc_tui_background_poll(a) : 0;
     if (news) {
       a->background_final = news == 2;
       return KEY_BACKGROUND;
