@@ -29,8 +29,9 @@ int rc_provenance_init(rc_provenance *p, int argc, char *const *argv, const rc_p
 /* The canonical text of a parameter set, "name=value\n" for every parameter in the
  * table's order, each value in the shortest text that reads back exactly (rc_num):
  * what params_sha256 hashes. The same text comes out of
- *   ridecomfort params --dump | awk '!/^#/ && NF {print $1 "=" $3}'
- * so `... | sha256sum` checks a report's hash. */
+ *   ridecomfort params --dump | awk '!/^#/ && NF && $1 != "name" {print $1 "=" $3}'
+ * so `... | sha256sum` checks a report's hash. The vehicle's `name =` is left out: the
+ * hash identifies the numbers, and renaming a vehicle changes none of them. */
 void rc_provenance_params_text(rc_buf *b, const rc_params *params);
 /* Hex SHA-256 (nettle) of rc_provenance_params_text; hex has 65 bytes. 0, or -1 out
  * of memory (hex is then ""). */
@@ -42,9 +43,26 @@ int rc_provenance_params_hash(const rc_params *params, char hex[65]);
  * NUL-terminated, and returns the length it needed, as snprintf does. */
 size_t rc_provenance_line(char *buf, size_t n, const rc_provenance *p);
 
-/* The vehicle's name for titles: the parameter files' base names without ".params"
- * joined by " + ", "default vehicle" without a file; " (modified)" when --set or
- * --level changed it. Returns buf. */
+/* The vehicle's name for titles: the files' `name =` entry when one gives it, else
+ * the parameter files' base names without ".params" joined by " + ", "default
+ * vehicle" without a file; " (modified)" when --set or --level changed it. Returns
+ * buf. */
 const char *rc_provenance_vehicle(char *buf, size_t n, const rc_cli_model *m);
+
+/* The lines a data file carries for the figure a later `plot drive` or `plot profile`
+ * draws from it (issue 15), each "# key: value" with control characters as '?':
+ *   # vehicle: suv.params          (when vehicle is not NULL; then weighting, band too)
+ *   # speed_kmh: 36
+ *   # road: flat road
+ *   # weighting: wb
+ *   # band_hz: 0.5 80
+ *   # params_sha256: 8fc4...       (rc_provenance_params_hash of m->params)
+ *   # command: ridecomfort drive --speed 36 -o b.csv
+ * No date: a file written twice by the same command is the same file. */
+void rc_provenance_data_lines(rc_buf *b, int argc, char *const *argv, const rc_cli_model *m,
+                              const char *vehicle, const char *road);
+/* The value of `# key: value` in a data file's text (the first such line), into
+ * buf; 0, or -1 when there is none (buf is then ""). */
+int rc_provenance_data_value(const char *text, const char *key, char *buf, size_t size);
 
 #endif

@@ -47,6 +47,7 @@ typedef enum {
   RC_TUI_PANEL_COMPARE,    /* the pinned designs beside the current one, there too */
   RC_TUI_PANEL_EVENT,      /* a bump or pothole driven in the time domain, there too */
   RC_TUI_PANEL_BREAKDOWN,  /* where a_w comes from, there too */
+  RC_TUI_PANEL_SOBOL,      /* Sobol indices of the 13 factors, there too */
   RC_TUI_N_PANELS
 } rc_tui_panel;
 
@@ -92,6 +93,7 @@ typedef struct app {
   rc_tui_event event;
   struct rc_tui_breakdown *breakdown;   /* the breakdown panel's numbers */
   struct rc_tui_audit_job *audit_job;   /* the fraction audit running in the background */
+  struct rc_tui_sobol *sobol;    /* the Sobol study: running, and its last result */
   bool idle_poll;                /* the main loop waits for a key: background news may show */
   bool background_final;         /* that news is the end of the work (logged) */
   int psd_resp;                  /* RC_TUI_SEAT or RC_TUI_RAIL */
@@ -212,6 +214,11 @@ void rc_tui_pins_free(app *a);
 void rc_tui_draw_compare(app *a, const rc_tui_rect *r);
 size_t rc_tui_pin_differences(app *a, char *lines, size_t max, size_t line_size);
 int rc_tui_write_compare_csv(app *a, const char *path);   /* 0 or an errno */
+/* compare.png: the seat PSDs of now and the pins overlaid (compare.gp kept); 0, or 1
+ * with msg */
+int rc_tui_write_compare_png(app *a, const char *path, char *msg, size_t size);
+/* compare.csv and compare.png into dir: 0, or 1 with msg */
+int rc_tui_export_compare(app *a, const char *dir, char *msg, size_t size);
 /* tui_optimize.c: the optimizer on the selected or marked factors */
 next_step rc_tui_act_mark(app *a);
 next_step rc_tui_act_optimize(app *a);
@@ -229,5 +236,11 @@ void rc_tui_draw_breakdown(app *a, const rc_tui_rect *r);
 next_step rc_tui_act_audit(app *a);
 int rc_tui_audit_poll(app *a);   /* 0 nothing, 1 progress, 2 the verdict */
 void rc_tui_audit_free(app *a);
+/* tui_sobol.c: the Sobol study in the background, and its panel */
+next_step rc_tui_act_sobol(app *a);
+next_step rc_tui_act_sobol_cancel(app *a);
+void rc_tui_draw_sobol(app *a, const rc_tui_rect *r);
+int rc_tui_background_poll(app *a);   /* the audit's and the study's news: 0, 1 or 2 */
+void rc_tui_sobol_free(app *a);
 
 #endif

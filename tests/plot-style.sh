@@ -37,6 +37,8 @@ same_style() {
 }
 # the title text of a script (set title, or a multiplot's), newlines as \012
 titles() { grep -E "^set (title|multiplot .* title) " "$1"; }
+# the footer of a script, its wrapped lines joined again by the space the wrap dropped
+footer() { grep '^set label 1000 ' "$1" | sed "s/'\.\"\\\\012\"\.'/ /g"; }
 
 "$rc" params --dump >my_van.params || exit 1
 veh="-p my_van.params --road C --weighting wk"
@@ -174,6 +176,111 @@ cp my_van.params "$long.params"
 titles longname.gp | grep -q "a\\\\_vehicle\\\\_file\\\\_with\\\\_a\\\\_name\\\\_much\\\\_longer\\\\_than\\\\_a\\\\_ti… · 60 km/h"
 ok $? "a vehicle name is cut at 48 characters"
 "$rc" plot --help | grep -q "cut to 48 characters"; ok $? "and plot --help says so"
+
+# ---------------------------------------------------------------- plot psd --output (issue 11)
+# The area under the plotted PSD (trapezoids over the script's own data block, 400
+# log-spaced points) against eval's r.m.s. squared of that output, worked here by awk.
+# Tolerance 1e-4 relative: the trapezoid rule's error on that grid (about 2.5e-5
+# measured on these spectra); eval's own integral is good to 1e-6.
+cond="--road C --speed 90 --weighting wk"
+"$rc" eval --format csv $cond >ev.csv
+for pair in "tyre_load_1 N²/Hz Force" "tyre_load_ratio_2 1/Hz ratio" "travel_3 m²/Hz Displacement" \
+            "cushion m²/Hz Displacement" "mount_defl_1 m²/Hz Displacement"; do
+  set -- $pair
+  out=$1
+  "$rc" plot psd --output $out -o out-$out.png --keep-script $cond 2>err
+  ok $? "plot psd --output $out draws $(cat err)"
+  area=$(sed -n '/^\$p1s1 << EOD/,/^EOD/p' out-$out.gp | sed '1d;$d' |
+    awk 'NR > 1 { s += ($1 - f) * ($2 + y) / 2 } { f = $1; y = $2 } END { printf "%.10g", s }')
+  rms=$(awk -F, -v c="${out}_unweighted" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == c) k = i } NR == 2 { print $k }' ev.csv)
+  awk -v a="$area" -v r="$rms" 'BEGIN { d = a / (r * r) - 1; exit !(r > 0 && d < 1e-4 && d > -1e-4) }'
+  ok $? "$out: the plotted PSD's area $area = eval's r.m.s.² $rms² to 1e-4"
+  grep "^set ylabel" out-$out.gp | grep -q "$3.*($2)"; ok $? "$out: the axis is in $2"
+  ! grep -qi "uncomfortable\|Annex C\|^set object" out-$out.gp && titles out-$out.gp | grep -q " · unweighted · "
+  ok $? "$out: no comfort band, no shading, and the subtitle says unweighted"
+done
+"$rc" plot psd --output travel_1,travel_2,travel_3,travel_4 -o travel.png --keep-script $cond
+n=$(line_styles travel.gp | awk '$5 == "titled"' | wc -l); dup=$(same_style travel.gp)
+[ "$n" -eq 4 ] && [ -z "$dup" ]; ok $? "four travels: $n curves that differ in dash, width or marker (alike: '$dup')"
+"$rc" plot psd --output seat -o oseat.png --keep-script $cond
+grep -q "title 'seat, W_k (0.\([0-9]*\) m/s² r.m.s.)'" oseat.gp && grep -q "title 'seat, unweighted'" oseat.gp
+ok $? "--output seat: weighted (as eval weights it) and unweighted"
+"$rc" plot psd --output out.png --keep-script && [ -s out.png ]; ok $? "--output FILE.png is still the image"
+expect_error "--output: two units in one figure" "^ridecomfort: --output: seat (m/s^2) and travel_1 (m) differ in unit" \
+  plot psd --output seat,travel_1 -o fail.png
+expect_error "--output: not an output" "^ridecomfort: --output: 'nose' is not an output" plot psd --output nose -o fail.png
+expect_error "--output NAME: psd only" "^ridecomfort: --output travel_1: only psd plots" plot transfer --output travel_1 -o fail.png
+expect_error "--output with --breakdown" "^ridecomfort: --breakdown: of the seat and rail" plot psd --output cushion --breakdown -o fail.png
+expect_error "--output: five curves" "^ridecomfort: --output: 5 outputs; a PSD figure draws at most 4" \
+  plot psd --output travel_1,travel_2,travel_3,travel_4,cushion -o fail.png
+[ ! -e fail.png ]; ok $? "no image from a refused --output"
+
+# ---------------------------------------------------------------- psd --breakdown: mode labels
+# A vehicle whose roll and pitch modes lie 2 % apart (1.57 and 1.60 Hz): their labels
+# would run into each other on the frequency axis. A label starts 3 % above its mode
+# and is its characters 0.6 of its 9.6 pt font wide; the frame is at least 900 less
+# 32 characters of 7.2 pt wide (670 pt, over log10(80/0.5) decades). Labels in one
+# row must stand a label's width and half a character apart; rows 0.055 apart.
+printf 'I_bx = 1010\nd_d = 0.8\n' >close.params
+"$rc" plot psd --breakdown -p close.params --speed 90 --coherence 0.2 -o close.png --keep-script
+grep "^set label '[0-9.]* Hz .* %' at first " close.gp |
+  sed "s/^set label '\(.*\)' at first \([0-9.e+-]*\), graph \([0-9.e+-]*\) .*/\2 \3 \1/" >marks
+awk '{ t = $0; sub(/^[^ ]* [^ ]* /, "", t); gsub(/[_{}^]/, "", t)
+       dec = log(80 / 0.5) / log(10) / (900 - 32 * 0.6 * 12)
+       print log($1) / log(10), $2, length(t) * 0.6 * 9.6 * dec, 0.5 * 0.6 * 9.6 * dec }' marks | sort -g >spans
+awk '{ x[NR] = $1; y[NR] = $2; w[NR] = $3; g = $4 }
+     END { close_pair = 0
+           for (i = 1; i <= NR; i++) for (j = i + 1; j <= NR; j++) {
+             same = y[i] - y[j] < 1e-9 && y[j] - y[i] < 1e-9
+             if (same && x[j] - x[i] < w[i] + g) bad = 1
+             if (!same && y[i] - y[j] < 0.055 - 1e-9 && y[j] - y[i] < 0.055 - 1e-9) bad = 1
+             if (x[j] - x[i] < log(1.05) / log(10) && !same) close_pair = 1
+           }
+           exit bad || !close_pair || NR != 3 }' spans
+ok $? "psd --breakdown: mode labels 2 % apart are stacked, the others a label's width apart ($(tr '\n' ';' <marks))"
+
+# ---------------------------------------------------------------- the vehicle's name
+{ printf 'name = "Van #2 \\"long\\" wheelbase"   # the name\n'; cat my_van.params; } >named.params
+"$rc" plot psd -o named.png --keep-script -p named.params 2>err; ok $? "a named vehicle draws $(cat err)"
+titles named.gp | grep -qF "Van #2 \"long\" wheelbase · 60 km/h · class B road"
+ok $? "its title gives the file's name = entry, not the file's name"
+[ "$(grep -o 'sha256 [0-9a-f]*' named.gp)" = "$(grep -o 'sha256 [0-9a-f]*' def.gp)" ]
+ok $? "the name is not hashed: the same numbers, the same parameter hash"
+"$rc" params -p named.params --dump >named2.params && "$rc" params -p named2.params --dump | cmp -s - named2.params &&
+  grep -qxF 'name  = "Van #2 \"long\" wheelbase"' named2.params
+ok $? "params --dump writes the name back, quoted, and it reads back the same"
+"$rc" optimize -p named.params --vary k_d --minimize seat -o best.params >/dev/null &&
+  grep -qxF 'name  = "Van #2 \"long\" wheelbase"' best.params
+ok $? "optimize -o writes the name into the best design's file"
+printf 'k_d = 30000\nname = tab\there\n' >tab.params
+expect_error "a control character in a name: file, line, field" "^ridecomfort: tab.params:2: name: a control character" \
+  plot psd -p tab.params -o fail.png
+printf 'name = %s\n' "$(printf '%065d' 0)" >long.params
+expect_error "a name over 64 bytes" "^ridecomfort: long.params:1: name: empty, or longer than the 64 bytes" \
+  plot psd -p long.params -o fail.png
+[ ! -e fail.png ]; ok $? "no image from a refused name"
+
+# ---------------------------------------------------------------- drive and profile figures
+# They chart a CSV: drive -o and profile -o record the vehicle, speed, road,
+# weighting, band, parameter hash and command for the figure's title and footer.
+dsha=$("$rc" params -p named.params --dump | awk '!/^#/ && NF && $1 != "name" {print $1 "=" $3}' | sha256sum | cut -c1-16)
+"$rc" drive -p named.params --speed 36 --event bump:0.05:0.5@5 --weighting wk -o drv.csv >/dev/null &&
+  "$rc" plot drive --table drv.csv -o drv.png --keep-script 2>err
+ok $? "plot drive of a named vehicle $(cat err)"
+titles drv.gp | grep -qF "Van #2 \"long\" wheelbase · 36 km/h · flat road · W_k · 0.5–80 Hz"
+ok $? "plot drive: the title names vehicle, speed, road, weighting and band"
+footer drv.gp | grep -q "^set label 1000 'ridecomfort [0-9.]* | [-0-9: ]* UTC | params sha256 $dsha | ridecomfort plot drive --table drv.csv -o drv.png --keep-script | data: ridecomfort drive -p named.params --speed 36 "
+ok $? "plot drive: the footer, with the drive's parameter hash ($dsha) and its command"
+"$rc" profile --road D --seed 3 -o prf.csv >/dev/null && "$rc" plot profile --table prf.csv -o prf.png --keep-script 2>err
+ok $? "plot profile $(cat err)"
+titles prf.gp | sed "s/'\.\"\\\\012\"\.'/ /g" | grep -q "class D), w 2, .*seed 3 · the road alone: no vehicle, unweighted · fit 0.0195–2.83 cycle/m"
+ok $? "plot profile: the title names the road, says no vehicle and no weighting, and the fit band"
+footer prf.gp | grep -q "^set label 1000 'ridecomfort [0-9.]* | .* | params sha256 $dsha | ridecomfort plot profile --table prf.csv .* | data: ridecomfort profile --road D --seed 3 -o prf.csv'"
+ok $? "plot profile: the footer, with the profile command"
+grep -v '^#' drv.csv >old.csv
+"$rc" plot drive --table old.csv -o old.png --keep-script && titles old.gp | grep -q "from old.csv (its run''s vehicle and road not recorded)" &&
+  grep -q "params sha256 not reco" old.gp
+ok $? "plot drive of a file without the record says so"
 
 # ---------------------------------------------------------------- provenance
 SOURCE_DATE_EPOCH=86400 "$rc" plot psd -o prov.png --keep-script --speed 70
