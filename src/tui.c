@@ -143,6 +143,25 @@ static next_step act_curve(app *a)
 }
 
 /* PNG export of the current state (the plotting issue): psd, pareto and effects. */
+/* Whether any file an export writes is there already: the plots, and with pins the
+ * comparison. */
+static bool export_exists(const char *dir, bool pins)
+{
+  static const char *const plots[] = {"psd.png", "pareto-seat.png", "effects-seat.png"};
+  static const char *const compare[] = {"compare.csv", "compare.png", "compare.gp"};
+  char path[1200];
+  struct stat sb;
+  for (size_t k = 0; k < 3; ++k) {
+    snprintf(path, sizeof path, "%s/%s", dir, plots[k]);
+    if (stat(path, &sb) == 0)
+      return true;
+    snprintf(path, sizeof path, "%s/%s", dir, compare[k]);
+    if (pins && stat(path, &sb) == 0)
+      return true;
+  }
+  return false;
+}
+
 static next_step act_export(app *a)
 {
   char dir[1024], msg[1024];
@@ -158,10 +177,7 @@ static next_step act_export(app *a)
   char abs_dir[PATH_MAX];   /* the message names where they went, whatever the cwd */
   if (realpath(dir, abs_dir) && strlen(abs_dir) < sizeof dir)
     memcpy(dir, abs_dir, strlen(abs_dir) + 1);
-  char first[1100];
-  struct stat sb;
-  snprintf(first, sizeof first, "%s/psd.png", dir);
-  if (stat(first, &sb) == 0) {
+  if (export_exists(dir, a->n_pins > 0)) {
     char q[1200];
     snprintf(q, sizeof q, "%s/ has plots: overwrite them? y/n ", dir);
     if (rc_tui_ask(a, q, "yn") != 'y') {

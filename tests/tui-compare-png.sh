@@ -54,5 +54,14 @@ ok $? "the title names the vehicle, speed, road, weighting and band"
 grep -q '^set key on outside ' $gp; ok $? "the legend sits outside the frame"
 grep -Eq "^set label .*'ridecomfort [0-9.]+ \| .* \| params sha256 [0-9a-f]+ \| ridecomfort \(workbench\)'" $gp
 ok $? "the provenance footer"
+# a directory holding only a comparison is asked about too, and "n" keeps it
+mkdir -p only && cp out/compare.png only/compare.png && cksum only/compare.png >only.sum
+keys p C-u "$tmp/only" Enter
+wait_for "^$(literal "$tmp/only")/ has plots: overwrite them\? y/n"
+ok $? "export asks before overwriting a lone compare.png"
+keys n
+wait_for '^no plots exported'
+cksum only/compare.png | cmp -s - only.sum && [ "$(ls -A only)" = "compare.png" ]
+ok $? "n: nothing written, compare.png untouched"
 keys q y
 done_testing
