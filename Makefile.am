@@ -140,7 +140,7 @@ src_ridecomfort_SOURCES += $(TUI_PURE) src/tui_app.h src/tui.c src/tui_draw.c sr
 TAP_C_TESTS += tests/test-tui
 tests_test_tui_SOURCES = tests/test-tui.c $(TUI_PURE)
 tests_test_tui_LDADD = $(TEST_LDADD)
-TAP_SHELL_TESTS += tests/tui.sh tests/tui-findings.sh tests/tui-panels.sh
+TAP_SHELL_TESTS += tests/tui.sh tests/tui-findings.sh tests/tui-panels.sh tests/tui-effects.sh
 EXTRA_DIST += tests/tui-lib.sh
 # Key-to-redraw benchmark (BENCHMARKS.md): replays a key script in tmux at 80x24.
 bench-tui: src/ridecomfort$(EXEEXT)

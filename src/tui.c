@@ -270,6 +270,7 @@ static const binding bindings[] = {
     {{'n'}, "next match of the find", rc_tui_act_find_next, NULL},
     {{'m'}, "modes / effects and PSD", act_modes, "m modes"},
     {{'t'}, "triangle / main effects", act_triangle, NULL},
+    {{'E'}, "main effects on a response", rc_tui_act_effects_response, NULL},
     {{'x'}, "speeds x roads matrix", act_matrix, NULL},
     {{'c'}, "seat / rail (PSD, matrix)", act_curve, NULL},
     {{'w'}, "where a_w comes from", act_breakdown, NULL},

@@ -84,6 +84,8 @@ typedef struct {
   rc_tui_view view;
   size_t cursor[RC_TUI_N_VIEWS];
   size_t top[RC_TUI_N_VIEWS];    /* first row shown, kept by the drawing code */
+  int effects_response;     /* the main effects' response (rc_response): seat or rail
+                               shows both, any other its own ranking (key E) */
 } rc_tui_state;
 
 void rc_tui_state_init(rc_tui_state *s, const rc_params *params, const rc_conditions *cond,
@@ -152,16 +154,19 @@ void rc_tui_line_kill_word(rc_tui_line *l);    /* Ctrl-W: the word before the cu
 /* ----------------------------------------------------------------- compute */
 
 enum { RC_TUI_SEAT, RC_TUI_RAIL, RC_TUI_N_RESP };
+/* The fits of the main effects: seat and rail always, then the chosen response. */
+enum { RC_TUI_CHOSEN = RC_TUI_N_RESP, RC_TUI_N_FITS };
 #define RC_TUI_PSD_MAX 1024
 
 typedef struct {
   bool valid;                              /* computed (for this state unless stale) */
   bool stale;                              /* the state changed since: being redone */
   size_t n_runs;
-  double effect[RC_TUI_N_RESP][RC_N_FACTORS];   /* mean at +1 minus mean at -1 */
-  double t[RC_TUI_N_RESP][RC_N_FACTORS];         /* the effect's t statistic */
-  bool significant[RC_TUI_N_RESP][RC_N_FACTORS];
-  int rank[RC_TUI_N_RESP][RC_N_FACTORS];        /* factors by |effect|, largest first */
+  double effect[RC_TUI_N_FITS][RC_N_FACTORS];   /* mean at +1 minus mean at -1 */
+  double t[RC_TUI_N_FITS][RC_N_FACTORS];         /* the effect's t statistic */
+  bool significant[RC_TUI_N_FITS][RC_N_FACTORS];
+  int rank[RC_TUI_N_FITS][RC_N_FACTORS];        /* factors by |effect|, largest first */
+  int chosen;        /* the response fitted in RC_TUI_CHOSEN (rc_response), -1: none */
   char summary[RC_TUI_N_RESP][512];              /* the DOE library's one-line summary */
   char error[128];                               /* why not valid, "" if valid */
 } rc_tui_effects;
@@ -207,8 +212,12 @@ void rc_tui_model_free(rc_tui_model *m);
 rc_status rc_tui_compute_ride(rc_tui_model *m, const rc_tui_state *s);
 /* PSD samples at n log-spaced frequencies over the current band (n <= RC_TUI_PSD_MAX). */
 void rc_tui_compute_psd(rc_tui_model *m, const rc_tui_state *s, size_t n);
-/* The 32-run main-effects study around the current point at its conditions. */
+/* The 32-run main-effects study around the current point at its conditions: seat,
+ * rail and s->effects_response when it is another. */
 rc_status rc_tui_compute_effects(rc_tui_model *m, const rc_tui_state *s);
+/* Fit s->effects_response from the runs of the last study (no new runs), when it is
+ * not seat or rail and the study is current; else effects.chosen = -1. */
+rc_status rc_tui_fit_chosen(rc_tui_model *m, const rc_tui_state *s);
 /* The conditions matrix, cell by cell from the modal forms of the last
  * rc_tui_compute_ride; stops early when interrupt(ctx) says a key is waiting
  * (interrupt may be NULL). RC_OK also when interrupted: matrix.valid says which. */
@@ -321,6 +330,11 @@ void rc_tui_expand_tilde(char *path, size_t size);
  * begin with it (a / after a lone directory). Returns how many names match; when
  * several, matches gets them, two spaces apart. */
 size_t rc_tui_complete_path(char *path, size_t size, char *matches, size_t matches_size);
+/* Of n names, those that start with prefix: their longest common start into common
+ * and, when more than one, their list two spaces apart into matches ("" else).
+ * Returns how many match (common is untouched when none does). */
+size_t rc_tui_complete_word(const char *const *names, size_t n, const char *prefix, char *common,
+                            size_t common_size, char *matches, size_t matches_size);
 /* A shipped vehicle file (share/vehicles), or "" (the built-in vehicle). */
 bool rc_tui_shipped_file(const char *path);
 

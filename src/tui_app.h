@@ -154,6 +154,7 @@ const char *rc_tui_baseline_label(const app *a);   /* "start of session", a file
 void rc_tui_set_attrs(app *a);            /* the roles' attributes and colours */
 /* tui_effects.c: the main-effects panel */
 void rc_tui_draw_effects(app *a);
+next_step rc_tui_act_effects_response(app *a);   /* E: the response it ranks */
 /* the selected factor's own effect ("seat +0.0421 t 5.1 significant, ..."), or "" */
 void rc_tui_factor_effect(const app *a, int f, char *buf, size_t size);
 /* tui_psd.c: the PSD plot(s) */
@@ -162,6 +163,10 @@ void rc_tui_draw_psd(app *a);
 int rc_tui_read_key(app *a);              /* the keyboard's or the replay's next key */
 const char *rc_tui_key_label(int key, char *buf, size_t size);   /* "Up", "C-r", "x" */
 int rc_tui_key_named(const char *name);   /* the key a label names, or 0 */
+/* a line with Tab completion: complete edits the line, and may list on a->prompt_hint */
+typedef void (*rc_tui_completer)(app *a, rc_tui_line *line);
+bool rc_tui_prompt_with(app *a, const char *label, const char *initial, rc_tui_completer complete,
+                        char *out, size_t size);
 /* a file name: ~ and Tab completion */
 bool rc_tui_prompt_file(app *a, const char *label, const char *initial, char *out, size_t size);
 /* a full-screen list of n_items items (item_size bytes each) that scrolls */

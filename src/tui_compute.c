@@ -13,7 +13,7 @@ struct rc_tui_doe {
   rc_design *design;       /* the paper's 2^(13-8), standard order */
   rc_doe_fit *fit;
   double responses[RC_DOE_PAPER_RUNS * RC_N_RESPONSES];   /* rc_study_run's layout */
-  double y[RC_TUI_N_RESP][RC_DOE_PAPER_RUNS];
+  double y[RC_TUI_N_FITS][RC_DOE_PAPER_RUNS];
 };
 
 static void doe_free(struct rc_tui_doe *d)
@@ -122,10 +122,14 @@ static void rank_factors(const double *effect, int *rank)
   }
 }
 
-static rc_status fit_response(rc_tui_model *m, const rc_tui_state *s, int r, const char *name)
+/* Fit response j of the study's runs into slot r of the effects; seat and rail
+ * also get the summary in words. */
+static rc_status fit_response(rc_tui_model *m, const rc_tui_state *s, int r, int j)
 {
   struct rc_tui_doe *d = m->doe;
   rc_tui_effects *e = &m->effects;
+  for (size_t run = 0; run < d->design->n_runs; ++run)
+    d->y[r][run] = d->responses[run * RC_N_RESPONSES + (size_t)j];
   rc_doe_options opt;
   rc_doe_options_default(&opt);
   rc_status st = rc_doe_fit_compute(d->fit, d->design, d->y[r], &opt);
@@ -141,10 +145,32 @@ static rc_status fit_response(rc_tui_model *m, const rc_tui_state *s, int r, con
     e->significant[r][f] = d->fit->terms[t].significant;
   }
   rank_factors(e->effect[r], e->rank[r]);
+  if (r >= RC_TUI_N_RESP)
+    return RC_OK;
   /* the effects panel ranks them all; at 80x24 the summary's three lines hold the
    * strongest effect and the sentence that says what it means */
-  rc_doe_summary_brief(d->fit, d->design, name, s->now.cond.speed_kmh, s->range, "m/s^2", 1,
-                       e->summary[r], sizeof e->summary[r]);
+  rc_doe_summary_brief(d->fit, d->design, rc_response_names[j], s->now.cond.speed_kmh, s->range,
+                       rc_response_units[j], 1, e->summary[r], sizeof e->summary[r]);
+  return RC_OK;
+}
+
+/* Only the response shown is fitted beyond seat and rail: the runs have them all. */
+rc_status rc_tui_fit_chosen(rc_tui_model *m, const rc_tui_state *s)
+{
+  rc_tui_effects *e = &m->effects;
+  const int j = s->effects_response;
+  e->chosen = -1;
+  if (j == RC_RESP_SEAT || j == RC_RESP_RAIL || j < 0 || j >= RC_N_RESPONSES || !e->valid ||
+      e->stale)
+    return RC_OK;
+  const rc_status st = fit_response(m, s, RC_TUI_CHOSEN, j);
+  if (st != RC_OK) {
+    snprintf(e->error, sizeof e->error, "main effects: analysis of %s: %s", rc_response_names[j],
+             rc_strerror(st));
+    e->valid = false;
+    return st;
+  }
+  e->chosen = j;
   return RC_OK;
 }
 
@@ -157,6 +183,7 @@ rc_status rc_tui_compute_effects(rc_tui_model *m, const rc_tui_state *s)
   e->valid = false;
   e->stale = false;
   e->error[0] = '\0';
+  e->chosen = -1;
   e->n_runs = d->design->n_runs;
   rc_study study;
   rc_study_init(&study, &s->now.params, &s->now.cond.speed_kmh, 1);
@@ -169,19 +196,15 @@ rc_status rc_tui_compute_effects(rc_tui_model *m, const rc_tui_state *s)
     snprintf(e->error, sizeof e->error, "main effects: run %zu: %s", failed + 1, rc_strerror(st));
     return st;
   }
-  for (size_t run = 0; run < d->design->n_runs; ++run) {
-    d->y[RC_TUI_SEAT][run] = d->responses[run * RC_N_RESPONSES + RC_RESP_SEAT];
-    d->y[RC_TUI_RAIL][run] = d->responses[run * RC_N_RESPONSES + RC_RESP_RAIL];
-  }
-  st = fit_response(m, s, RC_TUI_SEAT, "seat");
+  st = fit_response(m, s, RC_TUI_SEAT, RC_RESP_SEAT);
   if (st == RC_OK)
-    st = fit_response(m, s, RC_TUI_RAIL, "rail");
+    st = fit_response(m, s, RC_TUI_RAIL, RC_RESP_RAIL);
   if (st != RC_OK) {
     snprintf(e->error, sizeof e->error, "main effects: analysis: %s", rc_strerror(st));
     return st;
   }
   e->valid = true;
-  return RC_OK;
+  return rc_tui_fit_chosen(m, s);
 }
 
 /* ------------------------------------------------------ conditions matrix */

@@ -57,6 +57,37 @@ static char **matching_names(const char *dir, const char *prefix, size_t *n)
   return names;
 }
 
+size_t rc_tui_complete_word(const char *const *names, size_t n, const char *prefix, char *common,
+                            size_t common_size, char *matches, size_t matches_size)
+{
+  const size_t plen = strlen(prefix);
+  const char *first = NULL;
+  size_t n_match = 0, len = 0, used = 0;
+  if (matches_size)
+    matches[0] = '\0';
+  for (size_t i = 0; i < n; ++i) {
+    if (strncmp(names[i], prefix, plen))
+      continue;
+    if (!first) {
+      first = names[i];
+      len = strlen(first);
+    }
+    size_t k = 0;   /* the longest common start of the names so far */
+    while (k < len && names[i][k] == first[k])
+      ++k;
+    len = k;
+    if (used + 1 < matches_size)
+      used += (size_t)snprintf(matches + used, matches_size - used, "%s%s", n_match ? "  " : "",
+                               names[i]);
+    ++n_match;
+  }
+  if (n_match == 1 && matches_size)
+    matches[0] = '\0';
+  if (first)
+    snprintf(common, common_size, "%.*s", (int)len, first);
+  return n_match;
+}
+
 size_t rc_tui_complete_path(char *path, size_t size, char *matches, size_t matches_size)
 {
   if (matches_size)
@@ -71,26 +102,16 @@ size_t rc_tui_complete_path(char *path, size_t size, char *matches, size_t match
   char **names = matching_names(dir, prefix, &n);
   if (!names)
     return 0;
-  if (n) {
-    /* the longest common start of the names, and a / after a lone directory */
-    size_t common = strlen(names[0]);
-    for (size_t i = 1; i < n; ++i) {
-      size_t k = 0;
-      while (k < common && names[i][k] == names[0][k])
-        ++k;
-      common = k;
-    }
+  char common[1024];
+  if (rc_tui_complete_word((const char *const *)names, n, prefix, common, sizeof common, matches,
+                           matches_size)) {
     char full[4096];
-    snprintf(full, sizeof full, "%s%.*s", dir, (int)common, names[0]);
-    struct stat sb;
+    snprintf(full, sizeof full, "%s%s", dir, common);
+    struct stat sb;   /* a / after a lone directory */
     if (n == 1 && stat(full, &sb) == 0 && S_ISDIR(sb.st_mode))
       strncat(full, "/", sizeof full - strlen(full) - 1);
     if (strlen(full) < size)
       memcpy(path, full, strlen(full) + 1);
-    size_t used = 0;
-    for (size_t i = 0; i < n && n > 1 && used + 1 < matches_size; ++i)
-      used += (size_t)snprintf(matches + used, matches_size - used, "%s%s", i ? "  " : "",
-                               names[i]);
   }
   for (size_t i = 0; i < n; ++i)
     free(names[i]);

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "doe.h"
 #include "tui.h"
 
 /* --------------------------------------------------------------- numbers */
@@ -617,8 +618,14 @@ char *rc_tui_scenario_text(const rc_tui_state *s, const char *origin)
     n += (size_t)snprintf(out + n, cap - n, " %s=%s", rc_param_table[i].name, v);
   }
   if (n < cap)
-    n += (size_t)snprintf(out + n, cap - n, "\n" VIEW_TAG " view=%s row=%zu\n",
+    n += (size_t)snprintf(out + n, cap - n, "\n" VIEW_TAG " view=%s row=%zu",
                           s->view == RC_TUI_VIEW_ALL ? "all" : "design", s->cursor[s->view]);
+  /* the main effects' response, when it is not the default seat and rail */
+  const int j = s->effects_response;
+  if (n < cap && j > 0 && j < RC_N_RESPONSES)
+    n += (size_t)snprintf(out + n, cap - n, " effects=%s", rc_response_names[j]);
+  if (n < cap)
+    n += (size_t)snprintf(out + n, cap - n, "\n");
   if (n >= cap) {
     free(out);
     return NULL;
@@ -651,9 +658,15 @@ bool rc_tui_file_scenario(const char *text, rc_tui_state *s)
   }
   n = tag_pairs(text, VIEW_TAG, pairs, N_PAIRS);
   rc_tui_view view = s->view;
-  for (size_t i = 0; i < n; ++i)
+  for (size_t i = 0; i < n; ++i) {
     if (!strcmp(pairs[i].key, "view"))
       view = !strcmp(pairs[i].val, "all") ? RC_TUI_VIEW_ALL : RC_TUI_VIEW_DESIGN;
+    const int j = !strcmp(pairs[i].key, "effects") ? rc_response_lookup(pairs[i].val) : -1;
+    if (j >= 0) {
+      s->effects_response = j;
+      any = true;
+    }
+  }
   for (size_t i = 0; i < n; ++i)
     if (!strcmp(pairs[i].key, "row")) {
       char *end;

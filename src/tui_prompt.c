@@ -98,7 +98,6 @@ static bool is_enter(int k)
   return k == '\n' || k == '\r' || k == KEY_ENTER;
 }
 
-/* A line typed on the status line; false when cancelled. */
 /* Tab in a file prompt: complete the name, listing the candidates on the key line. */
 static void complete_file(app *a, rc_tui_line *line)
 {
@@ -111,8 +110,10 @@ static void complete_file(app *a, rc_tui_line *line)
   rc_tui_line_set(line, path);
 }
 
-static bool prompt_in(app *a, const char *label, const char *initial, bool files, char *out,
-                      size_t size)
+/* A line typed on the status line; Tab runs complete (when not NULL), which may set
+ * a->prompt_hint for the key line. False when cancelled. */
+bool rc_tui_prompt_with(app *a, const char *label, const char *initial, rc_tui_completer complete,
+                        char *out, size_t size)
 {
   rc_tui_line line;
   rc_tui_line_set(&line, initial);
@@ -132,13 +133,13 @@ static bool prompt_in(app *a, const char *label, const char *initial, bool files
       ok = true;
       break;
     }
-    if (files)
+    if (complete)
       a->prompt_hint[0] = '\0';
     switch (k) {
     case KEY_RESIZE: rc_tui_relayout(a); break;
     case '\t':
-      if (files)
-        complete_file(a, &line);
+      if (complete)
+        complete(a, &line);
       break;
     case KEY_BACKSPACE: case 127: case CTRL('h'): rc_tui_line_backspace(&line); break;
     case KEY_DC: case CTRL('d'): rc_tui_line_delete(&line); break;
@@ -167,13 +168,13 @@ static bool prompt_in(app *a, const char *label, const char *initial, bool files
 
 bool rc_tui_prompt(app *a, const char *label, const char *initial, char *out, size_t size)
 {
-  return prompt_in(a, label, initial, false, out, size);
+  return rc_tui_prompt_with(a, label, initial, NULL, out, size);
 }
 
 /* A file name: ~ and Tab completion. */
 bool rc_tui_prompt_file(app *a, const char *label, const char *initial, char *out, size_t size)
 {
-  return prompt_in(a, label, initial, true, out, size);
+  return rc_tui_prompt_with(a, label, initial, complete_file, out, size);
 }
 
 /* A one-key answer on the status line: only a key of `answers` (case-insensitive),
