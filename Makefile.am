@@ -135,7 +135,7 @@ EXTRA_DIST += tests/golden/figure.gp
 
 # ---------------------------------------------------------- workbench (T)
 # tui.c and its panels (tui_app.h) are the only files with curses; state, compute and format link without it.
-TUI_PURE = src/tui.h src/tui_state.c src/tui_compute.c src/tui_format.c src/tui_files.c
+TUI_PURE = src/tui.h src/tui_state.c src/tui_rows.c src/tui_line.c src/tui_compute.c src/tui_format.c src/tui_scenario.c src/tui_raster.c src/tui_files.c
 src_ridecomfort_SOURCES += $(TUI_PURE) src/tui_app.h src/tui.c src/tui_draw.c src/tui_effects.c src/tui_psd.c src/tui_prompt.c src/tui_session.c src/tui_edit.c src/tui_replay.c src/tui_ride.c src/tui_triangle.c src/tui_matrix.c src/tui_compare.c src/tui_optimize.c src/tui_event.c src/tui_audit.c src/tui_breakdown.c src/cli_tui.c
 TAP_C_TESTS += tests/test-tui
 tests_test_tui_SOURCES = tests/test-tui.c $(TUI_PURE)
@@ -146,7 +146,7 @@ EXTRA_DIST += tests/tui-lib.sh
 bench-tui: src/ridecomfort$(EXEEXT)
 	RC_BIN=src/ridecomfort$(EXEEXT) $(SHELL) $(srcdir)/tests/tui-bench.sh
 .PHONY: bench-tui
-EXTRA_DIST += tests/tui-bench.sh tests/tui-bench.keys tests/tui-bench-panels.keys
+EXTRA_DIST += tests/tui-bench.sh tests/tui-bench.keys tests/tui-bench-panels.keys tests/tui-bench-effects.keys
 
 # ----------------------------------------- state space, 4-poster (S)
 src_librc_a_SOURCES += src/fourposter.h src/fourposter.c src/calibrate.h src/calibrate.c

@@ -117,6 +117,8 @@ rc_status rc_tui_apply(rc_tui_state *s, const rc_tui_point *now, const char *wha
 /* Undo and redo; s->last says which edit, with its row, for the message. */
 bool rc_tui_undo(rc_tui_state *s);
 bool rc_tui_redo(rc_tui_state *s);
+/* Whether a row sets parameter param (its own, or one of its factor's group). */
+bool rc_tui_row_has_param(rc_tui_row row, size_t param);
 /* Where a row is: its view and index there. */
 void rc_tui_row_place(rc_tui_row row, rc_tui_view *view, size_t *index);
 

@@ -1,5 +1,6 @@
-/* Workbench state: the design now and its baseline, the rows that edit it, typed
- * values, undo/redo and the prompt's line editor. No I/O, no curses. */
+/* Workbench state: the design now and its baseline, typed values, edits and
+ * undo/redo (the rows are in tui_rows.c, the line editor in tui_line.c). No I/O,
+ * no curses. */
 #include <ctype.h>
 #include <math.h>
 #include <stdarg.h>
@@ -9,208 +10,6 @@
 #include <strings.h>
 
 #include "tui.h"
-
-/* ------------------------------------------------------------------ rows */
-
-size_t rc_tui_view_rows(rc_tui_view view)
-{
-  return view == RC_TUI_VIEW_DESIGN ? RC_TUI_DESIGN_ROWS : RC_TUI_ALL_ROWS;
-}
-
-rc_tui_row rc_tui_view_row(rc_tui_view view, size_t i)
-{
-  if (view == RC_TUI_VIEW_ALL)
-    return (rc_tui_row){RC_TUI_ROW_PARAM, (int)i};
-  if (i < RC_N_FACTORS)
-    return (rc_tui_row){RC_TUI_ROW_FACTOR, (int)i};
-  static const rc_tui_row_kind tail[] = {RC_TUI_ROW_SPEED, RC_TUI_ROW_ROAD, RC_TUI_ROW_COHERENCE,
-                                         RC_TUI_ROW_WEIGHTING, RC_TUI_ROW_BAND};
-  return (rc_tui_row){tail[i - RC_N_FACTORS], 0};
-}
-
-int rc_tui_view_section(rc_tui_view view, size_t i)
-{
-  if (view == RC_TUI_VIEW_ALL) {
-    /* spec 2's groups, which the table's order follows */
-    switch (rc_param_table[i].name[0]) {
-    case 'm': case 'I': return 0;
-    case 'k': return 1;
-    case 'c': return 2;
-    default: return 3;
-    }
-  }
-  if (i >= RC_N_FACTORS)
-    return 4;   /* running conditions */
-  if (i < RC_FACTOR_K_E)
-    return 0;   /* tyres and suspension */
-  if (i < RC_FACTOR_K_D)
-    return 1;   /* engine mounts */
-  if (i < RC_FACTOR_L_D)
-    return 2;   /* seat */
-  return 3;     /* positions */
-}
-
-const char *rc_tui_row_name(rc_tui_row row)
-{
-  switch (row.kind) {
-  case RC_TUI_ROW_FACTOR: return rc_factor_table[row.index].name;
-  case RC_TUI_ROW_PARAM: return rc_param_table[row.index].name;
-  case RC_TUI_ROW_SPEED: return "speed";
-  case RC_TUI_ROW_ROAD: return "road";
-  case RC_TUI_ROW_COHERENCE: return "coh";
-  case RC_TUI_ROW_WEIGHTING: return "weight";
-  case RC_TUI_ROW_BAND: return "band";
-  }
-  return "";
-}
-
-const char *rc_tui_row_meaning(rc_tui_row row)
-{
-  switch (row.kind) {
-  case RC_TUI_ROW_FACTOR: return rc_factor_table[row.index].description;
-  case RC_TUI_ROW_PARAM: return rc_param_table[row.index].description;
-  case RC_TUI_ROW_SPEED: return "vehicle speed";
-  case RC_TUI_ROW_ROAD: return "road (G_d per cycle/m)";
-  case RC_TUI_ROW_COHERENCE: return "left-right coherence";
-  case RC_TUI_ROW_WEIGHTING: return "frequency weighting";
-  case RC_TUI_ROW_BAND: return "r.m.s. band";
-  }
-  return "";
-}
-
-/* The unit of a factor is its parameters' (one group never mixes units). */
-const char *rc_tui_row_unit(rc_tui_row row)
-{
-  switch (row.kind) {
-  case RC_TUI_ROW_FACTOR:
-    for (size_t i = 0; i < RC_N_PARAMS; ++i)
-      if ((int)rc_param_table[i].factor == row.index)
-        return rc_param_table[i].unit;
-    return "";
-  case RC_TUI_ROW_PARAM: return rc_param_table[row.index].unit;
-  case RC_TUI_ROW_SPEED: return "km/h";
-  case RC_TUI_ROW_ROAD: return "m^3";
-  case RC_TUI_ROW_COHERENCE:
-  case RC_TUI_ROW_WEIGHTING: return "";
-  case RC_TUI_ROW_BAND: return "Hz";
-  }
-  return "";
-}
-
-static bool in_row(rc_tui_row row, size_t param)
-{
-  if (row.kind == RC_TUI_ROW_PARAM)
-    return (int)param == row.index;
-  return row.kind == RC_TUI_ROW_FACTOR && (int)rc_param_table[param].factor == row.index;
-}
-
-static bool has_params(rc_tui_row row)
-{
-  return row.kind == RC_TUI_ROW_FACTOR || row.kind == RC_TUI_ROW_PARAM;
-}
-
-double rc_tui_row_value(const rc_tui_point *p, rc_tui_row row)
-{
-  switch (row.kind) {
-  case RC_TUI_ROW_FACTOR:
-  case RC_TUI_ROW_PARAM: {
-    double sum = 0;
-    size_t n = 0;
-    for (size_t i = 0; i < RC_N_PARAMS; ++i)
-      if (in_row(row, i))
-        sum += rc_params_get(&p->params, i), ++n;
-    return n ? sum / n : NAN;
-  }
-  case RC_TUI_ROW_SPEED: return p->cond.speed_kmh;
-  case RC_TUI_ROW_ROAD: return p->cond.gd0;
-  case RC_TUI_ROW_COHERENCE:
-    return p->cond.coherence_model == RC_COHERENCE_CONSTANT ? p->cond.coherence : NAN;
-  case RC_TUI_ROW_WEIGHTING: return p->cond.weighting;
-  case RC_TUI_ROW_BAND: return NAN;
-  }
-  return NAN;
-}
-
-/* Mean over the row's parameters of v / v_base - 1 (the % column); NaN when a
- * baseline value is 0 and a fraction means nothing. */
-double rc_tui_row_change(const rc_tui_state *s, rc_tui_row row)
-{
-  if (row.kind == RC_TUI_ROW_SPEED)
-    return s->now.cond.speed_kmh / s->base.cond.speed_kmh - 1;
-  if (!has_params(row))
-    return NAN;
-  double sum = 0;
-  size_t n = 0;
-  for (size_t i = 0; i < RC_N_PARAMS; ++i)
-    if (in_row(row, i)) {
-      const double b = rc_params_get(&s->base.params, i);
-      if (b == 0)
-        return NAN;
-      sum += rc_params_get(&s->now.params, i) / b - 1, ++n;
-    }
-  return n ? sum / n : NAN;
-}
-
-/* Spec 7: value = base (1 + range x), so x = change / range. */
-double rc_tui_row_level(const rc_tui_state *s, rc_tui_row row)
-{
-  if (!has_params(row))
-    return NAN;
-  return rc_tui_row_change(s, row) / s->range;
-}
-
-bool rc_tui_row_changed(const rc_tui_state *s, rc_tui_row row)
-{
-  switch (row.kind) {
-  case RC_TUI_ROW_FACTOR:
-  case RC_TUI_ROW_PARAM:
-    for (size_t i = 0; i < RC_N_PARAMS; ++i)
-      if (in_row(row, i) && rc_params_get(&s->now.params, i) != rc_params_get(&s->base.params, i))
-        return true;
-    return false;
-  case RC_TUI_ROW_SPEED: return s->now.cond.speed_kmh != s->base.cond.speed_kmh;
-  case RC_TUI_ROW_ROAD:
-    return s->now.cond.gd0 != s->base.cond.gd0 || s->now.cond.waviness != s->base.cond.waviness;
-  case RC_TUI_ROW_COHERENCE:
-    return s->now.cond.coherence_model != s->base.cond.coherence_model ||
-           s->now.cond.coherence != s->base.cond.coherence;
-  case RC_TUI_ROW_WEIGHTING: return s->now.cond.weighting != s->base.cond.weighting;
-  case RC_TUI_ROW_BAND: return s->now.cond.f1 != s->base.cond.f1 || s->now.cond.f2 != s->base.cond.f2;
-  }
-  return false;
-}
-
-void rc_tui_row_edit_text(const rc_tui_state *s, rc_tui_row row, char *buf, size_t size)
-{
-  const rc_conditions *c = &s->now.cond;
-  char a[32], b[32];
-  switch (row.kind) {
-  case RC_TUI_ROW_FACTOR:
-  case RC_TUI_ROW_PARAM:
-  case RC_TUI_ROW_SPEED:
-    rc_tui_fmt_exact(rc_tui_row_value(&s->now, row), buf, size);
-    return;
-  case RC_TUI_ROW_ROAD: {
-    const char k = rc_road_class_of(c->gd0);
-    if (k && rc_road_class_gd0(k) == c->gd0)
-      snprintf(buf, size, "%c", k);
-    else
-      rc_tui_fmt_exact(c->gd0, buf, size);
-    return;
-  }
-  case RC_TUI_ROW_COHERENCE:
-    rc_tui_fmt_coherence(c, buf, size);
-    return;
-  case RC_TUI_ROW_WEIGHTING:
-    snprintf(buf, size, "%s", rc_weighting_names[c->weighting]);
-    return;
-  case RC_TUI_ROW_BAND:
-    rc_tui_fmt_exact(c->f1, a, sizeof a);
-    rc_tui_fmt_exact(c->f2, b, sizeof b);
-    snprintf(buf, size, "%s:%s", a, b);
-    return;
-  }
-}
 
 /* ---------------------------------------------------------------- state */
 
@@ -456,7 +255,7 @@ rc_status rc_tui_nudge(rc_tui_state *s, rc_tui_row row, int steps, double percen
   case RC_TUI_ROW_FACTOR:
   case RC_TUI_ROW_PARAM:
     for (size_t i = 0; i < RC_N_PARAMS; ++i)
-      if (in_row(row, i))
+      if (rc_tui_row_has_param(row, i))
         *rc_params_at(&next.now.params, i) += steps * percent * step_of(s, i);
     return commit(s, &next, msg, size);
   case RC_TUI_ROW_SPEED:
@@ -501,7 +300,7 @@ static rc_status set_fraction(rc_tui_state *s, rc_tui_snapshot *next, rc_tui_row
                               double f, char *msg, size_t size)
 {
   for (size_t i = 0; i < RC_N_PARAMS; ++i)
-    if (in_row(row, i)) {
+    if (rc_tui_row_has_param(row, i)) {
       const double b = rc_params_get(&s->base.params, i);
       if (b == 0) {
         say(msg, size, "%s is 0 in the baseline: type a value, not a change",
@@ -520,7 +319,7 @@ static rc_status set_physical(rc_tui_state *s, rc_tui_snapshot *next, rc_tui_row
 {
   const double mean_base = rc_tui_row_value(&s->base, row);
   for (size_t i = 0; i < RC_N_PARAMS; ++i)
-    if (in_row(row, i))
+    if (rc_tui_row_has_param(row, i))
       *rc_params_at(&next->now.params, i) =
           mean_base != 0 && row.kind == RC_TUI_ROW_FACTOR &&
                   rc_params_get(&s->base.params, i) != mean_base   /* =v exactly v */
@@ -544,7 +343,7 @@ static bool row_may_be_negative(rc_tui_row row)
   if (row.kind == RC_TUI_ROW_SPEED)
     return false;
   for (size_t i = 0; i < RC_N_PARAMS; ++i)
-    if (in_row(row, i) && rc_param_table[i].bound != RC_BOUND_POSITIVE &&
+    if (rc_tui_row_has_param(row, i) && rc_param_table[i].bound != RC_BOUND_POSITIVE &&
         rc_param_table[i].bound != RC_BOUND_NONNEG)
       return true;
   return false;
@@ -720,7 +519,7 @@ rc_status rc_tui_reset_row(rc_tui_state *s, rc_tui_row row, char *msg, size_t si
   case RC_TUI_ROW_FACTOR:
   case RC_TUI_ROW_PARAM:
     for (size_t i = 0; i < RC_N_PARAMS; ++i)
-      if (in_row(row, i))
+      if (rc_tui_row_has_param(row, i))
         *rc_params_at(&next.now.params, i) = rc_params_get(&s->base.params, i);
     break;
   case RC_TUI_ROW_SPEED: c->speed_kmh = b->speed_kmh; break;
@@ -755,94 +554,4 @@ rc_status rc_tui_apply(rc_tui_state *s, const rc_tui_point *now, const char *wha
 rc_status rc_tui_replace(rc_tui_state *s, const rc_tui_point *now, char *msg, size_t size)
 {
   return rc_tui_apply(s, now, "open file", msg, size);
-}
-
-/* ---------------------------------------------------------- line editor */
-
-static bool continuation(char c)
-{
-  return ((unsigned char)c & 0xC0) == 0x80;
-}
-
-void rc_tui_line_set(rc_tui_line *l, const char *text)
-{
-  size_t n = strlen(text);
-  if (n >= sizeof l->text)
-    n = sizeof l->text - 1;
-  while (n && continuation(text[n]))   /* never cut a character in two */
-    --n;
-  memcpy(l->text, text, n);
-  l->text[n] = '\0';
-  l->length = l->pos = n;
-}
-
-bool rc_tui_line_insert(rc_tui_line *l, char c)
-{
-  if (l->length + 1 >= sizeof l->text)
-    return false;
-  memmove(l->text + l->pos + 1, l->text + l->pos, l->length - l->pos + 1);
-  l->text[l->pos++] = c;
-  ++l->length;
-  return true;
-}
-
-void rc_tui_line_left(rc_tui_line *l)
-{
-  while (l->pos > 0 && continuation(l->text[--l->pos]))
-    ;
-}
-
-void rc_tui_line_right(rc_tui_line *l)
-{
-  if (l->pos < l->length)
-    ++l->pos;
-  while (l->pos < l->length && continuation(l->text[l->pos]))
-    ++l->pos;
-}
-
-static void erase(rc_tui_line *l, size_t from, size_t to)
-{
-  memmove(l->text + from, l->text + to, l->length - to + 1);
-  l->length -= to - from;
-  l->pos = from;
-}
-
-void rc_tui_line_backspace(rc_tui_line *l)
-{
-  const size_t to = l->pos;
-  rc_tui_line_left(l);
-  erase(l, l->pos, to);
-}
-
-void rc_tui_line_delete(rc_tui_line *l)
-{
-  const size_t from = l->pos;
-  rc_tui_line_right(l);
-  erase(l, from, l->pos);
-}
-
-void rc_tui_line_home(rc_tui_line *l)
-{
-  l->pos = 0;
-}
-
-void rc_tui_line_end(rc_tui_line *l)
-{
-  l->pos = l->length;
-}
-
-void rc_tui_line_kill(rc_tui_line *l)
-{
-  l->text[0] = '\0';
-  l->length = l->pos = 0;
-}
-
-void rc_tui_line_kill_word(rc_tui_line *l)
-{
-  size_t from = l->pos;
-  while (from > 0 && l->text[from - 1] == ' ')
-    --from;
-  while (from > 0 && l->text[from - 1] != ' ')
-    --from;
-  erase(l, from, l->pos);
 }
