@@ -625,6 +625,7 @@ static void test_compute(void)
   rc_design *d;
   rc_design_paper(&d);
   double sum_hi[RC_N_FACTORS] = {0}, sum_lo[RC_N_FACTORS] = {0};
+  double tyre_hi[RC_N_FACTORS] = {0}, tyre_lo[RC_N_FACTORS] = {0};   /* tyre_load_ratio_1 */
   for (size_t run = 0; run < d->n_runs; ++run) {
     double lv[RC_N_FACTORS];
     rc_params p;
@@ -632,8 +633,10 @@ static void test_compute(void)
     rc_design_factor_levels(d, run, lv);
     rc_factor_apply_all(&s.now.params, lv, 0.3, &p);
     rc_eval_run(ev, md, &p, &s.now.cond, &r);
-    for (int f = 0; f < RC_N_FACTORS; ++f)
+    for (int f = 0; f < RC_N_FACTORS; ++f) {
       (lv[f] > 0 ? sum_hi : sum_lo)[f] += r.seat_rms;
+      (lv[f] > 0 ? tyre_hi : tyre_lo)[f] += r.unweighted[RC_OUT_TYRE_LOAD_RATIO_1];
+    }
   }
   is_double_rel(m->effects.effect[RC_TUI_SEAT][RC_FACTOR_C_SR], (sum_hi[RC_FACTOR_C_SR] - sum_lo[RC_FACTOR_C_SR]) / 16,
                 1e-9, "seat effect of c_sr = difference of level means");
@@ -651,6 +654,22 @@ static void test_compute(void)
   ok(!strncmp(m->effects.summary[RC_TUI_SEAT], "seat @ 60 km/h", 14) &&
          !strncmp(m->effects.summary[RC_TUI_RAIL], "rail @ 60 km/h", 14),
      "the DOE library's one-line summaries, seat and rail");
+  /* key E: another response, fitted from the same runs */
+  ok(m->effects.chosen == -1, "seat shown: no third fit");
+  s.effects_response = RC_RESP_TYRE_LOAD_RATIO_1;
+  is_int(rc_tui_fit_chosen(m, &s), RC_OK, "fit tyre_load_ratio_1 from the study's runs");
+  ok(m->effects.chosen == RC_RESP_TYRE_LOAD_RATIO_1, "it is the chosen fit");
+  is_double_rel(m->effects.effect[RC_TUI_CHOSEN][RC_FACTOR_K_T],
+                (tyre_hi[RC_FACTOR_K_T] - tyre_lo[RC_FACTOR_K_T]) / 16, 1e-9,
+                "tyre_load_ratio_1 effect of k_t = difference of level means");
+  is_double_rel(m->effects.effect[RC_TUI_CHOSEN][RC_FACTOR_C_SF],
+                (tyre_hi[RC_FACTOR_C_SF] - tyre_lo[RC_FACTOR_C_SF]) / 16, 1e-9,
+                "tyre_load_ratio_1 effect of c_sf = difference of level means");
+  is_double_rel(m->effects.effect[RC_TUI_SEAT][RC_FACTOR_K_D],
+                (sum_hi[RC_FACTOR_K_D] - sum_lo[RC_FACTOR_K_D]) / 16, 1e-9, "seat's fit kept");
+  s.effects_response = RC_RESP_RAIL;
+  rc_tui_fit_chosen(m, &s);
+  ok(m->effects.chosen == -1, "rail: seat and rail again, no third fit");
   rc_design_free(d);
   rc_eval_free(ev);
   rc_modal_free(md);
@@ -699,6 +718,41 @@ static void test_files(void)
   ok(!strcmp(path, "/home/x/a.params"), "~/a.params is under HOME");
 }
 
+/* Tab over a list of names (the response prompt), and the scenario keeping the
+ * main effects' response. */
+static void test_complete_word(void)
+{
+  static const char *const names[] = {"seat", "tyre_load_1", "tyre_load_ratio_1",
+                                      "tyre_load_ratio_2", "travel_1"};
+  char common[64] = "", matches[128];
+  size_t n = rc_tui_complete_word(names, 5, "tyre_load_r", common, sizeof common, matches,
+                                  sizeof matches);
+  ok(n == 2 && !strcmp(common, "tyre_load_ratio_") &&
+         !strcmp(matches, "tyre_load_ratio_1  tyre_load_ratio_2"),
+     "two names: their common start, both listed (%s)", matches);
+  n = rc_tui_complete_word(names, 5, "tr", common, sizeof common, matches, sizeof matches);
+  ok(n == 1 && !strcmp(common, "travel_1") && !matches[0], "one name: whole, no list");
+  n = rc_tui_complete_word(names, 5, "tyre_load_", common, sizeof common, matches, sizeof matches);
+  ok(n == 3 && !strcmp(common, "tyre_load_"), "a prefix that is already common stays (%zu)", n);
+  strcpy(common, "kept");
+  n = rc_tui_complete_word(names, 5, "x", common, sizeof common, matches, sizeof matches);
+  ok(n == 0 && !strcmp(common, "kept") && !matches[0], "no name: nothing changed");
+
+  rc_tui_state s = fresh(), back = fresh();
+  s.effects_response = RC_RESP_TRAVEL_1;
+  char *text = rc_tui_scenario_text(&s, "test");
+  ok(text && strstr(text, " effects=travel_1\n") && rc_tui_file_scenario(text, &back) &&
+         back.effects_response == RC_RESP_TRAVEL_1,
+     "a scenario keeps the effects' response (travel_1)");
+  free(text);
+  s.effects_response = RC_RESP_SEAT;
+  text = rc_tui_scenario_text(&s, "test");
+  ok(text && !strstr(text, "effects="), "seat, the default, is not written");
+  free(text);
+  rc_tui_state_free(&s);
+  rc_tui_state_free(&back);
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
@@ -716,5 +770,6 @@ int main(void)
   test_file();
   test_compute();
   test_files();
+  test_complete_word();
   return done_testing();
 }
