@@ -1,6 +1,8 @@
-/* The workbench's curses front end, shared by tui.c (key table, prompts, files, the
- * loop) and the panel files tui_<panel>.c (each draws one region of the screen and
- * runs the keys of its own). Private to the front end: only these files include
+/* The workbench's curses front end, shared by tui.c (the key table, dispatch, the
+ * loop), the files it leans on (tui_draw.c the frame, tui_prompt.c keys and typed
+ * lines, tui_edit.c the edits, tui_session.c the files, tui_replay.c the benchmark's
+ * script) and the panel files tui_<panel>.c (each draws one region of the screen
+ * and runs the keys of its own). Private to the front end: only these files include
  * curses. */
 #ifndef RC_TUI_APP_H
 #define RC_TUI_APP_H
