@@ -8,6 +8,7 @@
 
 #include <complex.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli_figure_priv.h"
@@ -35,6 +36,41 @@ static void psd_curve(const rc_modal *md, const rc_conditions *c, rc_output out,
   }
 }
 
+/* The mode labels' heights (graph y) on the PSD panel: labels whose text would run
+ * into each other on the log frequency axis are stacked a row higher
+ * (rc_plot_label_rows). A label starts RC_FIG_MARK_OFFSET above its mode and is its
+ * shown characters 0.6 of its font wide. The frame is the figure less margins of
+ * RC_FIG_MARGIN_CHARS characters across (y label and tics on the left; the
+ * cumulative axis on the right: 10 and 21 measured at 900x620) and
+ * RC_FIG_MARGIN_LINES lines down (title, a key of up to six rows, tics, x label,
+ * footer): a little smaller than gnuplot draws it at 900x620 and 480x360, so the
+ * estimate errs towards more room. Rows are 1.6 lines apart, at least 0.055 of the
+ * frame, the first a row above the band names at 0.04. */
+#define RC_FIG_MARK_OFFSET 1.03
+#define RC_FIG_MARK_SCALE 0.8
+#define RC_FIG_MARGIN_CHARS 32
+#define RC_FIG_MARGIN_LINES 16
+static void mark_label_heights(const rc_plot_figure *fig, const rc_conditions *c,
+                               const rc_psd_breakdown *pb, double *y)
+{
+  const double main_font = fig->font_size > 0 ? fig->font_size : 12;
+  const double font = main_font * RC_FIG_MARK_SCALE;
+  const double points = fig->format == RC_PLOT_SVG ? 1 / 1.25 : 1;   /* per pixel */
+  const double frame_w = fmax(50, fig->width * points - RC_FIG_MARGIN_CHARS * 0.6 * main_font);
+  const double frame_h = fmax(50, fig->height * points - RC_FIG_MARGIN_LINES * 1.25 * main_font);
+  const double decades_per_point = log10(c->f2 / c->f1) / frame_w;
+  double start[RC_PSD_MARKS], width[RC_PSD_MARKS];
+  size_t row[RC_PSD_MARKS];
+  for (size_t k = 0; k < pb->n_marks; ++k) {
+    start[k] = log10(pb->mark_hz[k] * RC_FIG_MARK_OFFSET);
+    width[k] = (double)rc_plot_shown_chars(pb->mark_text[k]) * 0.6 * font * decades_per_point;
+  }
+  rc_plot_label_rows(start, width, pb->n_marks, 0.6 * font * decades_per_point, row);
+  const double step = fmax(0.055, 1.6 * font / frame_h);
+  for (size_t k = 0; k < pb->n_marks; ++k)
+    y[k] = 0.04 + step * (double)(row[k] + 1);
+}
+
 /* psd --breakdown (issue 15, cli_plot_breakdown.c): the bands shaded and named at
  * the foot, the modes holding most of the seat's mean square marked, the cumulative
  * r.m.s. on the right-hand axis, long-dashed (seat) and dash-dot-dotted (rail): no
@@ -50,10 +86,12 @@ static int psd_breakdown(rc_fig_canvas *cv, rc_fig_engine *e, rc_plot_panel *p, 
   p->bands = pb->bands, p->n_bands = pb->n_bands;
   for (size_t k = 0; k < pb->n_bands; ++k)
     rc_fig_label(cv, pb->band_text[k], pb->band_mid[k], 0.04, RC_PLOT_GRAPH_Y, 0)->scale = 0.8;
+  double y[RC_PSD_MARKS];
+  mark_label_heights(&cv->fig, &e->o->m.cond, pb, y);
   for (size_t k = 0; k < pb->n_marks; ++k) {
     rc_fig_rule(cv, pb->mark_hz[k], 1, RC_PLOT_GREY, RC_PLOT_DOTTED, 1.2);
-    rc_fig_label(cv, pb->mark_text[k], pb->mark_hz[k] * 1.03, 0.10 + 0.055 * (double)k,
-                 RC_PLOT_GRAPH_Y, -1)->scale = 0.8;
+    rc_fig_label(cv, pb->mark_text[k], pb->mark_hz[k] * RC_FIG_MARK_OFFSET, y[k],
+                 RC_PLOT_GRAPH_Y, -1)->scale = RC_FIG_MARK_SCALE;
   }
   static const rc_plot_color col[2] = {RC_PLOT_BLUE, RC_PLOT_VERMILLION};
   static const int dash[2] = {RC_PLOT_LONGDASH, RC_PLOT_DASHDOTDOT};
@@ -67,6 +105,104 @@ static int psd_breakdown(rc_fig_canvas *cv, rc_fig_engine *e, rc_plot_panel *p, 
   return RC_EXIT_OK;
 }
 
+/* The PSD axis of a unit: its words and the unit squared per Hz. */
+static const char *psd_axis_label(const char *unit)
+{
+  return !strcmp(unit, "m/s^2")     ? "Acceleration PSD ((m/s²)²/Hz)"
+         : !strcmp(unit, "rad/s^2") ? "Angular acceleration PSD ((rad/s²)²/Hz)"
+         : !strcmp(unit, "N")       ? "Force PSD (N²/Hz)"
+         : !strcmp(unit, "m")       ? "Displacement PSD (m²/Hz)"
+                                    : "PSD of a ratio (1/Hz)";
+}
+
+/* "tyre_load_1 (1.23e+03 N r.m.s.)": the unweighted r.m.s. in the output's unit. */
+static const char *output_rms_note(rc_fig_canvas *cv, rc_output out, const char *what,
+                                   double rms)
+{
+  const char *unit = rc_output_units[out];
+  const char *u = !strcmp(unit, "m/s^2") ? " m/s²" : !strcmp(unit, "rad/s^2") ? " rad/s²"
+                  : !strcmp(unit, "1")   ? ""
+                                         : rc_fig_text(cv, " %s", unit);
+  return rc_fig_text(cv, "%s (%.4g%s r.m.s.)", what, rms, u);
+}
+
+/* plot psd --output (issue 11): the PSDs of the chosen outputs, one unit. Only seat and
+ * rail are weighted (as eval weights them), with their unweighted spectra beside; every
+ * other output is drawn weighting-free, with its r.m.s., and the figure carries no
+ * comfort band or weighting shading: its subtitle says "unweighted" unless a weighted
+ * seat or rail is drawn. */
+static int build_psd_outputs(rc_fig_canvas *cv, rc_fig_engine *e, const rc_result *res,
+                             const rc_result *bres)
+{
+  const rc_fig_opts *o = e->o;
+  const rc_conditions *c = &o->m.cond;
+  int any_weighted = 0;
+  for (size_t k = 0; k < o->n_outputs; ++k)
+    any_weighted |= c->weighting != RC_WEIGHT_NONE &&
+                    (o->outputs[k] == RC_OUT_SEAT || o->outputs[k] == RC_OUT_RAIL);
+  rc_cli_model *shown = malloc(sizeof *shown);   /* the subtitle's conditions */
+  if (!shown)
+    return rc_fig_fail(e, "out of memory");
+  *shown = o->m;
+  if (!any_weighted)
+    shown->cond.weighting = RC_WEIGHT_NONE;
+  const char *what = o->n_outputs == 1
+                         ? rc_fig_text(cv, "PSD of the %s (%s)", rc_output_descriptions[o->outputs[0]],
+                                       rc_fig_verbatim_markup(cv, rc_output_names[o->outputs[0]]))
+                         : "PSD of each output";
+  rc_plot_panel *p = rc_fig_panel(cv, rc_fig_titled(cv, what, shown), "Frequency (Hz)",
+                                  psd_axis_label(rc_output_units[o->outputs[0]]));
+  free(shown);
+  rc_fig_log_axes(cv, p, c->f1, c->f2);
+  p->key = RC_PLOT_KEY_ABOVE;
+  double *f = cv->grid;
+  rc_fig_log_grid(c->f1, c->f2, f, NF);
+  static const rc_plot_color col[RC_FIG_PSD_OUTPUTS] = {RC_PLOT_BLUE, RC_PLOT_VERMILLION,
+                                                        RC_PLOT_GREEN, RC_PLOT_PURPLE};
+  static const int dash[RC_FIG_PSD_OUTPUTS] = {RC_PLOT_SOLID, RC_PLOT_DASHED, RC_PLOT_DASHDOT,
+                                               RC_PLOT_LONGDASH};
+  static const int dash_u[2] = {RC_PLOT_DOTTED, RC_PLOT_SPARSEDOT};
+  static const rc_plot_mark mark[RC_FIG_PSD_OUTPUTS] = {RC_PLOT_MARK_CIRCLE, RC_PLOT_MARK_SQUARE,
+                                                        RC_PLOT_MARK_TRIANGLE, RC_PLOT_MARK_DIAMOND};
+  const char *changed = e->base_modal ? rc_fig_baseline_words(cv, e) : NULL;
+  size_t companions = 0;
+  for (size_t k = 0; k < o->n_outputs; ++k) {
+    const rc_output out = o->outputs[k];
+    const char *name = rc_fig_verbatim_markup(cv, rc_output_names[out]);
+    const int weighted = c->weighting != RC_WEIGHT_NONE && (out == RC_OUT_SEAT || out == RC_OUT_RAIL);
+    const rc_weighting w = weighted ? c->weighting : RC_WEIGHT_NONE;
+    const char *wl = rc_weighting_markups[c->weighting];
+    double *y = rc_fig_curve(cv, NULL);
+    psd_curve(e->modal, c, out, w, f, y);
+    rc_fig_series(cv, RC_PLOT_LINES, f, y, NF, col[k], dash[k],
+                  weighted ? rms_note(cv, rc_fig_text(cv, "%s, %s", name, wl),
+                                      out == RC_OUT_SEAT ? res->seat_rms : res->rail_rms)
+                           : output_rms_note(cv, out, rc_fig_text(cv, "%s, unweighted", name),
+                                             res->unweighted[out]));
+    if (weighted) {   /* the unweighted spectrum beside the weighted one, thin */
+      double *u = rc_fig_curve(cv, NULL);
+      psd_curve(e->modal, c, out, RC_WEIGHT_NONE, f, u);
+      rc_fig_series(cv, RC_PLOT_LINES, f, u, NF, col[k], dash_u[companions++ % 2],
+                    rc_fig_text(cv, "%s, unweighted", name))->width = 1.3;
+    }
+    if (e->base_modal) {
+      double *b = rc_fig_curve(cv, NULL);
+      psd_curve(e->base_modal, c, out, w, f, b);
+      const double brms = weighted ? (out == RC_OUT_SEAT ? bres->seat_rms : bres->rail_rms)
+                                   : bres->unweighted[out];
+      const char *who = rc_fig_text(cv, "%s: %s, %s", k ? "baseline" : changed, name,
+                                    weighted ? wl : "unweighted");
+      rc_plot_series *s = rc_fig_series(cv, RC_PLOT_LINES, f, b, NF, col[k], dash[k],
+                                        weighted ? rms_note(cv, who, brms)
+                                                 : output_rms_note(cv, out, who, brms));
+      s->width = 1.4;
+      s->mark = mark[k];
+    }
+  }
+  rc_fig_clip_log_y(p, 6);
+  return RC_EXIT_OK;
+}
+
 int rc_fig_build_psd(rc_fig_canvas *cv, rc_fig_engine *e)
 {
   const rc_cli_model *m = &e->o->m;
@@ -77,6 +213,8 @@ int rc_fig_build_psd(rc_fig_canvas *cv, rc_fig_engine *e)
     s = rc_eval_modal(e->ev, e->base_modal, c, &bres);
   if (s != RC_OK)
     return rc_fig_fail(e, "the PSD could not be computed: %s", rc_strerror(s));
+  if (e->o->n_outputs)
+    return build_psd_outputs(cv, e, &res, &bres);
 
   const char *wl = rc_weighting_markups[c->weighting];
   int weighted = c->weighting != RC_WEIGHT_NONE;
