@@ -406,3 +406,36 @@ size_t rc_audit_verdict(const rc_audit *a, const rc_design *frac, const char *re
   rc_design_term_put(&s, frac, UINT64_C(1) << a->top_full);
   return s.len;
 }
+
+rc_status rc_audit_full_factorial(const rc_design *frac, const rc_study *s, rc_design **full,
+                                  double **responses, size_t *bad_row)
+{
+  *responses = NULL;
+  const char *names[RC_AUDIT_MAX_COLS];
+  if (frac->n_cols > RC_AUDIT_MAX_COLS) {
+    *full = NULL;
+    return RC_ERR_RANGE;
+  }
+  for (size_t c = 0; c < frac->n_cols; ++c)
+    names[c] = frac->name[c];
+  rc_status st = rc_design_full(names, frac->n_cols, full, NULL);
+  if (st != RC_OK)
+    return st;
+  double *y = malloc((*full)->n_runs * s->n_speeds * RC_N_RESPONSES * sizeof *y);
+  st = y ? rc_study_run(*full, s, y, bad_row) : RC_ERR_NOMEM;
+  if (st != RC_OK) {
+    free(y);
+    rc_design_free(*full);
+    *full = NULL;
+    return st;
+  }
+  *responses = y;
+  return RC_OK;
+}
+
+void rc_audit_response(const double *responses, size_t n_runs, size_t n_speeds, size_t k,
+                       int j, double *y_full)
+{
+  for (size_t r = 0; r < n_runs; ++r)
+    y_full[r] = rc_study_at(responses, n_speeds, r, k)[j];
+}

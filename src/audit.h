@@ -89,6 +89,17 @@ typedef struct {
 rc_status rc_audit_run(const rc_design *frac, const double *y_full, const rc_doe_options *opt,
                        rc_audit *out);
 
+/* What an audit compares the fraction with: the full factorial over frac's columns
+ * (*full, standard order) and its responses at every speed of s (*responses, malloc'd,
+ * rc_study_at's layout; free it). The one place doe audit, the report and the
+ * workbench build it. *bad_row as rc_study_run; on failure *full and *responses are
+ * NULL. */
+rc_status rc_audit_full_factorial(const rc_design *frac, const rc_study *s, rc_design **full,
+                                  double **responses, size_t *bad_row);
+/* y_full for rc_audit_run: response j at speed k of every run (rc_study_at). */
+void rc_audit_response(const double *responses, size_t n_runs, size_t n_speeds, size_t k,
+                       int j, double *y_full);
+
 /* The manager's line, e.g. "the 32-run study is reliable for this car at 60 km/h
  * (seat), because ...". speed_kmh <= 0 leaves out the speed. As snprintf. */
 size_t rc_audit_verdict(const rc_audit *a, const rc_design *frac, const char *response,

@@ -316,34 +316,20 @@ static int audit_parse(int argc, char **argv, audit_opts *o, rc_format *fmt, int
   return RC_CLI_CONTINUE;
 }
 
-/* The fraction of the design options, and the full factorial of its factors. */
-static int audit_designs(const audit_opts *o, rc_design **frac, rc_design **full)
+/* The fraction of the design options. */
+static int audit_fraction(const audit_opts *o, rc_design **frac)
 {
-  *full = NULL;
   if (!(*frac = rc_cli_design_build(&o->design)))
     return RC_EXIT_USAGE;
-  if (check_fraction(*frac))
-    return RC_EXIT_USAGE;
-  const char *names[RC_AUDIT_MAX_COLS];
-  for (size_t c = 0; c < (*frac)->n_cols; ++c)
-    names[c] = (*frac)->name[c];
-  if (rc_design_full(names, (*frac)->n_cols, full, NULL) != RC_OK) {
-    rc_error("doe audit: out of memory");
-    return RC_EXIT_FAILURE;
-  }
-  return RC_EXIT_OK;
+  return check_fraction(*frac) ? RC_EXIT_USAGE : RC_EXIT_OK;
 }
 
-/* Every run of the full factorial at every speed (rc_study_at's layout), with
- * progress; NULL after a message. */
-static double *audit_run_full(const audit_opts *o, const rc_design *full)
+/* The full factorial of the fraction's factors and its every run at every speed
+ * (rc_study_at's layout), with progress; NULL after a message. */
+static double *audit_run_full(const audit_opts *o, const rc_design *frac, rc_design **full)
 {
   const rc_cli_model *m = o->m;
-  double *resp = malloc(full->n_runs * m->n_speeds * RC_N_RESPONSES * sizeof *resp);
-  if (!resp) {
-    rc_error("doe audit: out of memory");
-    return NULL;
-  }
+  double *resp = NULL;
   rc_study s;
   rc_study_init(&s, &m->base, m->speeds, m->n_speeds);
   s.range = m->range;
@@ -353,14 +339,13 @@ static double *audit_run_full(const audit_opts *o, const rc_design *full)
   rc_io_progress_begin(&ps, "ridecomfort doe audit", "full-factorial runs");
   s.progress = rc_io_progress_fn;
   s.progress_ctx = &ps;
-  size_t bad_row = 0;
-  const rc_status st = rc_study_run(full, &s, resp, &bad_row);
+  size_t bad_row = SIZE_MAX;
+  const rc_status st = rc_audit_full_factorial(frac, &s, full, &resp, &bad_row);
   rc_io_progress_end(&ps);
-  if (st != RC_OK) {
+  if (st != RC_OK && bad_row != SIZE_MAX)
     rc_error("doe audit: full factorial run %zu: %s", bad_row + 1, rc_strerror(st));
-    free(resp);
-    return NULL;
-  }
+  else if (st != RC_OK)
+    rc_error("doe audit: %s", rc_strerror(st));
   return resp;
 }
 
@@ -394,8 +379,7 @@ static int audit_emit(const audit_opts *o, rc_format fmt, const int *sel, size_t
   audit_head(&b, fmt, frac, full, m->range);
   for (size_t j = 0, first = 1; rc == RC_EXIT_OK && j < n_sel; ++j)
     for (size_t k = 0; rc == RC_EXIT_OK && k < m->n_speeds; ++k, first = 0) {
-      for (size_t r = 0; r < full->n_runs; ++r)
-        y[r] = rc_study_at(resp, m->n_speeds, r, k)[sel[j]];
+      rc_audit_response(resp, full->n_runs, m->n_speeds, k, sel[j], y);
       rc_audit a;
       const rc_status st = rc_audit_run(frac, y, &fit_opt, &a);
       const char *name = rc_response_names[sel[j]];
@@ -435,8 +419,8 @@ int rc_cmd_doe_audit(int argc, char **argv)
     return rc;
   rc_design *frac = NULL, *full = NULL;
   double *resp = NULL;
-  rc = audit_designs(&o, &frac, &full);
-  if (rc == RC_EXIT_OK && !(resp = audit_run_full(&o, full)))
+  rc = audit_fraction(&o, &frac);
+  if (rc == RC_EXIT_OK && !(resp = audit_run_full(&o, frac, &full)))
     rc = RC_EXIT_FAILURE;
   if (rc == RC_EXIT_OK)
     rc = audit_emit(&o, fmt, sel, n_sel, frac, full, resp);

@@ -101,7 +101,7 @@ static void csv_responses(rc_buf *b, const rc_design *d, const double *resp, con
         rc_buf_printf(b, ",");
         rc_cli_level_text(b, x[f]);
       }
-      const double *y = resp + (r * n_speeds + k) * RC_N_RESPONSES;
+      const double *y = rc_study_at(resp, n_speeds, r, k);
       for (int j = 0; j < RC_N_RESPONSES; ++j) {   /* as report's responses.csv (cli_report.c) */
         rc_buf_puts(b, ",");
         rc_buf_num(b, y[j]);

@@ -37,29 +37,25 @@ struct rc_report_audit {
 static rc_status audit_all(rc_report_audit *j)
 {
   rc_status st = rc_design_paper(&j->frac);
-  const char *names[RC_AUDIT_MAX_COLS];
-  for (size_t c = 0; st == RC_OK && c < j->frac->n_cols; ++c)
-    names[c] = j->frac->name[c];
-  if (st == RC_OK)
-    st = rc_design_full(names, j->frac->n_cols, &j->full, NULL);
   if (st != RC_OK)
     return st;
-  const size_t runs = j->full->n_runs;
-  double *resp = malloc(runs * j->n * RC_N_RESPONSES * sizeof *resp);
-  double *y = malloc(runs * sizeof *y);
-  st = resp && y ? RC_OK : RC_ERR_NOMEM;
   rc_study s;
   rc_study_init(&s, &j->center, j->speeds, j->n);
   s.cond = j->cond;
   s.range = j->range;
-  if (st == RC_OK && (st = rc_study_run(j->full, &s, resp, &j->failed_run)) == RC_OK)
-    j->failed_run = SIZE_MAX;   /* a failure after this is the analysis's */
+  double *resp = NULL;
+  st = rc_audit_full_factorial(j->frac, &s, &j->full, &resp, &j->failed_run);
+  if (st != RC_OK)
+    return st;
+  j->failed_run = SIZE_MAX;   /* a failure after this is the analysis's */
+  const size_t runs = j->full->n_runs;
+  double *y = malloc(runs * sizeof *y);
+  st = y ? RC_OK : RC_ERR_NOMEM;
   rc_doe_options opt;
   rc_doe_options_default(&opt);   /* doe audit's: alpha 0.05, least squares */
   for (size_t i = 0; i < RC_REPORT_AUDIT_RESPONSES && st == RC_OK; ++i)
     for (size_t k = 0; k < j->n && st == RC_OK; ++k) {
-      for (size_t r = 0; r < runs; ++r)
-        y[r] = rc_study_at(resp, j->n, r, k)[audited[i]];
+      rc_audit_response(resp, runs, j->n, k, audited[i], y);
       st = rc_audit_run(j->frac, y, &opt, &j->audit[i][k]);
     }
   free(resp);

@@ -38,29 +38,21 @@ static rc_status audit(struct rc_tui_audit_job *j)
   rc_design *frac = NULL, *full = NULL;
   double *resp = NULL, *y = NULL;
   rc_status st = rc_design_paper(&frac);
-  const char *names[RC_AUDIT_MAX_COLS];
-  for (size_t c = 0; st == RC_OK && c < frac->n_cols; ++c)
-    names[c] = frac->name[c];
-  if (st == RC_OK)
-    st = rc_design_full(names, frac->n_cols, &full, NULL);
-  if (st == RC_OK && (!(resp = malloc(full->n_runs * RC_N_RESPONSES * sizeof *resp)) ||
-                      !(y = malloc(full->n_runs * sizeof *y))))
-    st = RC_ERR_NOMEM;
   rc_study s;
-  if (st == RC_OK) {
-    rc_study_init(&s, &j->params, &j->cond.speed_kmh, 1);
-    s.cond = j->cond;
-    s.range = j->range;
-    s.progress = on_progress;
-    s.progress_ctx = j;
-    size_t bad = 0;
-    st = rc_study_run(full, &s, resp, &bad);
-  }
+  rc_study_init(&s, &j->params, &j->cond.speed_kmh, 1);
+  s.cond = j->cond;
+  s.range = j->range;
+  s.progress = on_progress;
+  s.progress_ctx = j;
+  size_t bad = 0;
+  if (st == RC_OK)
+    st = rc_audit_full_factorial(frac, &s, &full, &resp, &bad);
+  if (st == RC_OK && !(y = malloc(full->n_runs * sizeof *y)))
+    st = RC_ERR_NOMEM;
   static const int responses[RC_TUI_N_RESP] = {RC_RESP_SEAT, RC_RESP_RAIL};
   static const char *const names_resp[RC_TUI_N_RESP] = {"seat", "rail"};
   for (int r = 0; st == RC_OK && r < RC_TUI_N_RESP; ++r) {
-    for (size_t run = 0; run < full->n_runs; ++run)
-      y[run] = resp[run * RC_N_RESPONSES + (size_t)responses[r]];
+    rc_audit_response(resp, full->n_runs, 1, 0, responses[r], y);
     rc_doe_options opt;
     rc_doe_options_default(&opt);
     rc_audit a;
