@@ -17,9 +17,10 @@
 #include "report.h"
 
 #define REPORT_MAX_SPEEDS RC_REPORT_MAX_SPEEDS
-/* The audit's full factorial (8192 runs a speed) only with --audit: at 3 speeds it
- * more than doubles the report's CPU time (BENCHMARKS.md), past the 5 s target. */
-#define RC_REPORT_AUDIT_DEFAULT 0
+/* The audit's full factorial (8192 runs a speed) is on unless --no-audit: at 3 speeds
+ * it takes the report from 2.9 to 4.1 s wall on a quiet 2-core machine, within the 5 s
+ * target, though it doubles the CPU time (BENCHMARKS.md). */
+#define RC_REPORT_AUDIT_DEFAULT 1
 
 /* What the report wrote, for the progress lines and summary.md's file list. */
 typedef struct {
@@ -690,9 +691,9 @@ static void emit_trust(report_ctx *r)
     rc_buf_init(&list);
     for (size_t v = 0; v < r->n; ++v)
       rc_buf_printf(&list, "%s%g", v ? "," : "", r->speeds[v]);
-    rc_doc_para(r->doc, "The audit against the full 8192-run factorial was not run: `report "
-                "--audit` adds it here, `ridecomfort doe audit --speeds %s` gives it alone "
-                "(each some seconds more at 3 speeds).", list.data ? list.data : "");
+    rc_doc_para(r->doc, "The audit against the full 8192-run factorial was left out "
+                "(--no-audit): `report` without it adds it here, `ridecomfort doe audit "
+                "--speeds %s` gives it alone (each some seconds more at 3 speeds).", list.data ? list.data : "");
     rc_buf_free(&list);
   }
   char caption[1024];
@@ -782,7 +783,7 @@ static const char report_usage[] =
     "strongest levers run at +-30 % (the --range step), their trade-offs, a\n"
     "recommendation each), then the vehicle, its parameters, the experiment, the\n"
     "findings, whether the 32-run study can be trusted (the effects map against\n"
-    "speed; with --audit, doe audit's verdicts for seat and rail), the comparison\n"
+    "speed; doe audit's verdicts for seat and rail), the comparison\n"
     "with the paper and the provenance (version, command line, parameter hash, date;\n"
     "the date is SOURCE_DATE_EPOCH when that is set).\n"
     "Needs gnuplot (Debian package " RC_GNUPLOT_PACKAGE ").\n\n"
@@ -792,9 +793,10 @@ static const char report_usage[] =
     "                         existing DIR must be an empty directory\n"
     "      --force            replace an existing DIR whole (no stale file is left);\n"
     "                         a file or symbolic link named DIR is never replaced\n"
-    "      --audit            add doe audit's verdicts: the full 2^13 factorial (8192\n"
-    "                         runs a speed) on a thread beside the figures; it\n"
-    "                         doubles the report's time (--no-audit: the default)\n"
+    "      --no-audit         leave out doe audit's verdicts, which run the full 2^13\n"
+    "                         factorial (8192 runs a speed) on a thread beside the\n"
+    "                         figures and double the report's CPU time (--audit, the\n"
+    "                         default, keeps them)\n"
     "      --size WxH         every figure's size in pixels\n"
     "      --keep-script      keep each figure's gnuplot script (.gp) beside it\n"
     "      --gnuplot-timeout S  stop gnuplot after S seconds a figure (default 30;\n"

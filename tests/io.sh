@@ -91,7 +91,7 @@ if command -v gnuplot >/dev/null 2>&1; then
   bad=0
   for delay in 0.5 1 2; do
     rm -rf r
-    "$rc" report -o r --speed 60 --size 300x200 >/dev/null 2>&1 &
+    "$rc" report --no-audit -o r --speed 60 --size 300x200 >/dev/null 2>&1 &
     pid=$!
     sleep $delay
     kill -9 $pid 2>/dev/null

@@ -330,7 +330,7 @@ RC_GNUPLOT_TIMEOUT=-3 "$rc" plot psd -o hang/a.png >out 2>err
 [ $? -eq 1 ] && grep -q "RC_GNUPLOT_TIMEOUT: '-3' is not a time limit" err; ok $? "a bad RC_GNUPLOT_TIMEOUT is named"
 only_files "and nothing written" hang
 
-RC_GNUPLOT_TIMEOUT=1 PATH="$tmp/fake-hang:$PATH" "$rc" report -o hang/rep >out 2>err; status=$?
+RC_GNUPLOT_TIMEOUT=1 PATH="$tmp/fake-hang:$PATH" "$rc" report --no-audit -o hang/rep >out 2>err; status=$?
 [ $status -eq 1 ] && [ ! -e hang/rep ] && grep -q "did not finish within 1 s" err
 ok $? "report with a hanging gnuplot: exit 1, no directory (status $status)"
 rm -f hang.pid hang-child.pid
@@ -363,7 +363,7 @@ is_png "and the image is drawn" bg.png 400 300
 gone bg-child.pid; ok $? "the background child is killed with the group"
 
 # ---------------------------------------------------------------- report
-"$rc" report -o rep --size 480x360 >out 2>err; status=$?
+"$rc" report --no-audit -o rep --size 480x360 >out 2>err; status=$?
 ok $status "report runs"; [ $status -eq 0 ] || sed "s/^/# /" err
 [ "$(cat out)" = "rep/summary.md" ]; ok $? "report prints where the summary is"
 figures=""
@@ -397,14 +397,14 @@ cmp -s doe/design.csv rep/design.csv; ok $? "report's design.csv equals doe -o's
 
 mkdir full; echo x >full/old
 expect_report_refusal() {
-  "$rc" report -o full >out 2>err; status=$?
+  "$rc" report --no-audit -o full >out 2>err; status=$?
   [ $status -eq 2 ] && grep -q "'full' is not empty; --force" err && [ "$(ls full)" = old ]
 }
 expect_report_refusal; ok $? "report refuses a non-empty DIR (exit 2, nothing written)"
-"$rc" report -o full --force --speed 45 --size 300x200 >/dev/null 2>&1; ok $? "report --force replaces it"
+"$rc" report --no-audit -o full --force --speed 45 --size 300x200 >/dev/null 2>&1; ok $? "report --force replaces it"
 [ "$(png_size full/pareto-seat-45kmh.png)" = "300 200" ] && [ ! -e full/old ] && [ -s full/summary.md ]
 ok $? "report --force --speed 45: figures at that speed, no stale file left"
-env PATH=/nonexistent "$rc" report -o rep-nognuplot >/dev/null 2>err; status=$?
+env PATH=/nonexistent "$rc" report --no-audit -o rep-nognuplot >/dev/null 2>err; status=$?
 [ $status -eq 1 ] && [ ! -e rep-nognuplot ] && grep -q gnuplot-nox err
 ok $? "report without gnuplot: exit 1, no directory made"
 "$rc" report >/dev/null 2>err; [ $? -eq 2 ]; ok $? "report without -o: exit 2"

@@ -20,7 +20,7 @@ params_hash() { "$rc" params "$@" --dump | awk '!/^#/ && NF {print $1 "=" $3}' |
 
 # ------------------------------------------------------ a report, missing parents
 export SOURCE_DATE_EPOCH=1700000000
-"$rc" report -o deep/er/rep --speed 30,60 --size 320x200 --audit >out 2>err; status=$?
+"$rc" report -o deep/er/rep --speed 30,60 --size 320x200 >out 2>err; status=$?
 ok $status "report into missing parents runs"; [ $status -eq 0 ] || sed 's/^/# /' err
 [ -d deep/er/rep ] && [ -s deep/er/rep/summary.md ] && [ -s deep/er/rep/report.html ]
 ok $? "the missing parents are made, summary.md and report.html written"
@@ -36,7 +36,7 @@ else
 fi
 version=$("$rc" --version | sed 's/^ridecomfort //')
 grep -qxF -- "- Program: ridecomfort $version" $md; ok $? "provenance: the program's version"
-grep -qxF -- '- Command: `ridecomfort report -o deep/er/rep --speed 30,60 --size 320x200 --audit`' $md
+grep -qxF -- '- Command: `ridecomfort report -o deep/er/rep --speed 30,60 --size 320x200`' $md
 ok $? "provenance: the exact command line"
 if command -v sha256sum >/dev/null 2>&1; then
   h=$(params_hash)
@@ -111,7 +111,7 @@ grep -q "^| d_d |  | $t_dd | " $md; ok $? "Table 1's rail t for d_d is analyze's
 grep -q "In Table 1's rail column the seat position has t = $t_dd for d_d" $md
 ok $? "the rail difference is explained with eq. (4)"
 grep -q '^- Run by run at 60 km/h .* by [0-9.]* % r.m.s.' $md; ok $? "the paper's vehicle: run by run against Table 1"
-"$rc" report -o other --speed 60 --size 320x200 --set k_d=30000 >/dev/null 2>&1
+"$rc" report --no-audit -o other --speed 60 --size 320x200 --set k_d=30000 >/dev/null 2>&1
 grep -q '^- Run by run: Table 1 is the paper.s vehicle' other/summary.md
 ok $? "another vehicle is not compared run by run"
 grep -qF '| **k_d** | **30000** | N/m |' other/summary.md; ok $? "a changed parameter is bold in the table"
@@ -156,11 +156,11 @@ sed -n '/^## Can the 32-run study be trusted?/,/^## Where/p' $md | grep -q '^!\[
 ok $? "the effects map is in the section, captioned"
 grep -q '^### The 32-run study' $md && grep -q 'reliable for seat and rail in [0-4] of 4 cases' $md
 ok $? "the executive summary counts the reliable cases"
-"$rc" report -o noaudit --speed 60 --size 320x200 --keep-script >/dev/null 2>&1
-grep -qF 'was not run: `report --audit` adds it here, `ridecomfort doe audit --speeds 60` gives it alone' noaudit/summary.md &&
+"$rc" report -o noaudit --speed 60 --size 320x200 --keep-script --no-audit >/dev/null 2>&1
+grep -qF 'was left out (--no-audit): `report` without it adds it here, `ridecomfort doe audit --speeds 60` gives it alone' noaudit/summary.md &&
   ! grep -q '^- Verdict: ' noaudit/summary.md && ! grep -q '^### The 32-run study' noaudit/summary.md &&
   [ -s noaudit/effects-map-seat.png ]
-ok $? "without --audit: no verdict, the commands that give one, the effects map still drawn"
+ok $? "--no-audit: no verdict, the commands that give one, the effects map still drawn"
 grep -q "title 'Main effects of the seat r.m.s." noaudit/effects-map-seat.gp &&
   grep -q 'with image' noaudit/effects-map-seat.gp
 ok $? "effects-map-seat.png is plot effects-map's heat map of the seat"
@@ -200,7 +200,7 @@ assert abs(got - 100 * share) < 0.051, "report %.1f %%, eval %.3f %%" % (got, 10
 EOF
 
 # -------------------------------- unweighted: no comfort band (ISO 2631 is weighted)
-"$rc" report -o nw --speed 60 --size 320x200 --weighting none >/dev/null 2>&1
+"$rc" report --no-audit -o nw --speed 60 --size 320x200 --weighting none >/dev/null 2>&1
 ! grep -q 'uncomfortable' nw/summary.md && grep -q 'comfort reactions apply to weighted values only' nw/summary.md
 ok $? "--weighting none: no comfort reaction anywhere"
 
@@ -234,33 +234,33 @@ EOF
 
 # ------------------------------------------------------------ --force, replacing
 mkdir -p full/sub; echo stale >full/old.txt; echo stale >full/sub/deeper.txt
-"$rc" report -o full --speed 60 --size 320x200 >/dev/null 2>err; status=$?
+"$rc" report --no-audit -o full --speed 60 --size 320x200 >/dev/null 2>err; status=$?
 [ $status -eq 2 ] && [ -f full/old.txt ] && [ ! -e full/summary.md ]
 ok $? "a non-empty DIR without --force: exit 2, left as it was"
-"$rc" report -o full --force --speed 60 --size 320x200 >/dev/null 2>err; status=$?
+"$rc" report --no-audit -o full --force --speed 60 --size 320x200 >/dev/null 2>err; status=$?
 [ $status -eq 0 ] && [ ! -e full/old.txt ] && [ ! -e full/sub ] && [ -s full/report.html ]
 ok $? "--force replaces DIR whole: stale files and subdirectories gone (status $status)"
 [ -z "$(ls -A . | grep '^\.full\.')" ]; ok $? "--force leaves no temporary or old directory beside it"
-"$rc" report -o full/ --force --speed 60 --size 320x200 >/dev/null 2>err; ok $? "--force with a trailing slash"
+"$rc" report --no-audit -o full/ --force --speed 60 --size 320x200 >/dev/null 2>err; ok $? "--force with a trailing slash"
 echo file >plain
-"$rc" report -o plain --force --speed 60 --size 320x200 >/dev/null 2>err; status=$?
+"$rc" report --no-audit -o plain --force --speed 60 --size 320x200 >/dev/null 2>err; status=$?
 [ $status -eq 2 ] && [ "$(cat plain)" = file ] && grep -q 'exists and is not a directory' err
 ok $? "--force does not replace a file that is not a directory (status $status)"
-"$rc" report -o plain/sub --speed 60 --size 320x200 >/dev/null 2>err; status=$?
+"$rc" report --no-audit -o plain/sub --speed 60 --size 320x200 >/dev/null 2>err; status=$?
 [ $status -eq 2 ] && [ "$(cat plain)" = file ] && grep -q 'plain/sub: a parent exists and is not a directory' err
 ok $? "a parent that is a file: exit 2 with its name (status $status)"
 ln -s full link
-"$rc" report -o link --force --speed 60 --size 320x200 >/dev/null 2>err; status=$?
+"$rc" report --no-audit -o link --force --speed 60 --size 320x200 >/dev/null 2>err; status=$?
 [ $status -eq 2 ] && [ -L link ] && [ -s full/report.html ]
 ok $? "--force does not follow or replace a symbolic link (status $status)"
 "$rc" report --help | grep -q 'missing parent directories are made'; ok $? "--help promises the missing parents"
 
 # ------------------------------------------------------------- bad input
-SOURCE_DATE_EPOCH=soon "$rc" report -o sde --speed 60 >out 2>err; status=$?
+SOURCE_DATE_EPOCH=soon "$rc" report --no-audit -o sde --speed 60 >out 2>err; status=$?
 [ $status -eq 2 ] && [ ! -e sde ] && grep -q 'SOURCE_DATE_EPOCH' err
 ok $? "a malformed SOURCE_DATE_EPOCH: exit 2, nothing written"
-"$rc" report -o 'my dir' --speed 60 --size 320x200 >/dev/null 2>&1
-grep -qF -- "- Command: \`ridecomfort report -o 'my dir' --speed 60 --size 320x200\`" 'my dir/summary.md'
+"$rc" report -o 'my dir' --speed 60 --size 320x200 --no-audit >/dev/null 2>&1
+grep -qF -- "- Command: \`ridecomfort report -o 'my dir' --speed 60 --size 320x200 --no-audit\`" 'my dir/summary.md'
 ok $? "the command line is quoted for the shell"
 
 # an argument with a quote and a blank reads back through the shell as given
@@ -272,14 +272,14 @@ ok $? "a command line with a quote reads back through sh as its 8 words ($cmd)"
 
 # a vehicle file named like markup is text in report.html, never markup
 printf 'k_d = 38000\n' >'<i>car&co.params'
-"$rc" report -o markup --speed 60 --size 320x200 -p '<i>car&co.params' >/dev/null 2>&1
+"$rc" report --no-audit -o markup --speed 60 --size 320x200 -p '<i>car&co.params' >/dev/null 2>&1
 grep -qF '<h1>Ride comfort report: &lt;i&gt;car&amp;co</h1>' markup/report.html && ! grep -q '<i>car' markup/report.html
 ok $? "a vehicle named '<i>car&co' is escaped in report.html"
 
 # the same inputs and SOURCE_DATE_EPOCH give the same bytes
-SOURCE_DATE_EPOCH=1700000000 "$rc" report -o twice --speed 60 --size 320x200 >/dev/null 2>&1
+SOURCE_DATE_EPOCH=1700000000 "$rc" report --no-audit -o twice --speed 60 --size 320x200 >/dev/null 2>&1
 mv twice first
-SOURCE_DATE_EPOCH=1700000000 "$rc" report -o twice --speed 60 --size 320x200 >/dev/null 2>&1
+SOURCE_DATE_EPOCH=1700000000 "$rc" report --no-audit -o twice --speed 60 --size 320x200 >/dev/null 2>&1
 diff -r first twice >/dev/null; ok $? "a report is reproducible under SOURCE_DATE_EPOCH"
 
 done_testing
