@@ -92,6 +92,7 @@ int rc_cmd_tui(int argc, char **argv)
                    plain.coherence_model != m.cond.coherence_model ||
                    plain.coherence != m.cond.coherence;
   opt.limits = m.limits;
+  opt.name = m.name;
   for (size_t i = 0; i < m.n_files && i < sizeof opt.files / sizeof opt.files[0]; ++i)
     opt.files[opt.n_files++] = m.files[i];
   return rc_tui_run(&m.base, &m.params, &m.cond, m.range, &opt);

@@ -547,6 +547,8 @@ static bool app_start(app *a, const rc_params *base, const rc_params *params,
   a->started = time(NULL);
   rc_tui_state_init(&a->st, base, cond, range);
   a->st.now.limits = a->st.base.limits = opt->limits;
+  snprintf(a->st.now.name, sizeof a->st.now.name, "%s", opt->name ? opt->name : "");
+  memcpy(a->st.base.name, a->st.now.name, sizeof a->st.base.name);
   snprintf(a->base_label, sizeof a->base_label, "session start");
   if (opt->n_files) {
     snprintf(a->file, sizeof a->file, "%s", opt->files[opt->n_files - 1]);

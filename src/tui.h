@@ -26,6 +26,7 @@ typedef struct {
   rc_params params;
   rc_conditions cond;
   rc_limits limits;       /* working-space and road-holding limits (the triangle) */
+  char name[RC_NAME_MAX + 1];   /* the vehicle's `name =` from its file, or "" */
 } rc_tui_point;
 
 /* What a row of the design table edits. */
@@ -351,6 +352,7 @@ typedef struct {
   const char *replay;      /* key script to replay (benchmark), NULL for the keyboard */
   const char *timing;      /* where the replay writes its key-to-redraw times */
   rc_limits limits;        /* the triangle's limits, from the files and --set */
+  const char *name;        /* the files' `name =`, or NULL: kept when saving */
 } rc_tui_options;
 
 /* Run the workbench on `params` against the baseline `base` until quit; returns an

@@ -86,6 +86,11 @@ char *rc_tui_file_text(const rc_tui_point *p, const char *origin)
   n += put_conditions(&p->cond, out + n, cap - n);
   if (n < cap)
     out[n++] = '\n';
+  if (p->name[0] && n < cap) {   /* the vehicle's name, as the file gave it (issue 15) */
+    char v[RC_NAME_MAX * 2 + 3];
+    rc_params_name_value(p->name, v);
+    n += (size_t)snprintf(out + n, cap - n, "\nname = %s\n", v);
+  }
   int last = -1;
   for (size_t i = 0; i < RC_N_PARAMS && n < cap; ++i) {
     const int sec = rc_tui_view_section(RC_TUI_VIEW_ALL, i);

@@ -28,7 +28,7 @@ static bool load_file(app *a, const char *path, rc_tui_point *out)
   rc_params_default(&p.params);
   rc_limits_default(&p.limits);   /* as -p reads it: what the file does not state is default */
   rc_parse_error err;
-  const rc_status s = rc_params_parse_limits(text, length, &p.params, &p.limits, &err);
+  const rc_status s = rc_params_parse_named(text, length, &p.params, &p.limits, p.name, &err);
   if (s != RC_OK) {
     rc_tui_tell(a, true, "%s:%zu: %s%s%s", path, err.line, err.name, err.name[0] ? ": " : "",
          rc_strerror(s));

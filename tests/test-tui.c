@@ -584,6 +584,20 @@ static void test_file(void)
   ok(!rc_tui_file_conditions("# ridecomfort-workbench: speed_kmh=x gd0=1\n", &d),
      "a broken conditions line is ignored");
   free(text);
+  /* the vehicle's name survives a save: quoted where a bare name would not read back */
+  snprintf(s.now.name, sizeof s.now.name, "%s", "Van \"7\" # long wheelbase");
+  text = rc_tui_file_text(&s.now, "test");
+  char name[RC_NAME_MAX + 1] = "";
+  rc_limits lim;
+  rc_limits_default(&lim);
+  ok(text && rc_params_parse_named(text, strlen(text), &back, &lim, name, &err) == RC_OK &&
+         !strcmp(name, s.now.name),
+     "the name entry reads back as written (%s)", name);
+  free(text);
+  s.now.name[0] = '\0';
+  text = rc_tui_file_text(&s.now, "test");
+  ok(text && !strstr(text, "\nname ="), "no name, no name line");
+  free(text);
   s.now.cond.gd0 = 5e-5;
   s.now.cond.waviness = 2.5;
   char opts[256];

@@ -121,9 +121,9 @@ screen | head -1 | grep -q '\[modified\]  60 km/h, road B, Wb'
 ok $? "6: a long file name gives way in the title: [modified], speed and road stay"
 keys q y
 fresh LC_ALL=C -- tui
-wait_for 'p<0.05'
-screen >ascii.txt
-grep -q 'vs base *$' ascii.txt && grep -q 'p<0.05 *$' ascii.txt && grep -q 'c:other *$' ascii.txt
+# each heading waited for whole, at the end of its line: a frame still being drawn
+# (the sanitizer build is slow) can neither pass nor fail the check
+wait_for 'vs base *$' && wait_for 'p<0.05 *$' && wait_for 'c:other *$'
 ok $? "6: ASCII (LANG=C) headings fit whole at 80 columns"
 keys q
 
