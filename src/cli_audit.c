@@ -331,14 +331,8 @@ static double *audit_run_full(const audit_opts *o, const rc_design *frac, rc_des
   const rc_cli_model *m = o->m;
   double *resp = NULL;
   rc_study s;
-  rc_study_init(&s, &m->base, m->speeds, m->n_speeds);
-  s.range = m->range;
-  s.cond = m->cond;
-  s.threads = o->threads;
   rc_io_progress ps;
-  rc_io_progress_begin(&ps, "ridecomfort doe audit", "full-factorial runs");
-  s.progress = rc_io_progress_fn;
-  s.progress_ctx = &ps;
+  rc_cli_study_begin(&s, &ps, m, o->threads, "ridecomfort doe audit", "full-factorial runs");
   size_t bad_row = SIZE_MAX;
   const rc_status st = rc_audit_full_factorial(frac, &s, full, &resp, &bad_row);
   rc_io_progress_end(&ps);

@@ -314,16 +314,10 @@ static int doe_run(const doe_opts *o, const rc_cli_model *m, const rc_design *d,
     return RC_EXIT_FAILURE;
   }
   rc_study s;
-  rc_study_init(&s, &m->base, m->speeds, m->n_speeds);
-  s.range = m->range;
-  s.cond = m->cond;
+  rc_io_progress ps;
+  rc_cli_study_begin(&s, &ps, m, o->threads, "ridecomfort doe", "runs");
   s.shard = o->shard;
   s.n_shards = o->n_shards;
-  s.threads = o->threads;
-  rc_io_progress ps;
-  rc_io_progress_begin(&ps, "ridecomfort doe", "runs");
-  s.progress = rc_io_progress_fn;
-  s.progress_ctx = &ps;
   size_t bad_row = 0;
   *t_run = rc_io_now();
   rc_status st = rc_study_run(d, &s, *resp, &bad_row);

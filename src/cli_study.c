@@ -936,3 +936,15 @@ rc_design *rc_cli_design_build(const rc_cli_design_opts *o)
   return d;
 }
 
+
+void rc_cli_study_begin(rc_study *s, rc_io_progress *ps, const rc_cli_model *m, int threads,
+                        const char *title, const char *unit)
+{
+  rc_study_init(s, &m->base, m->speeds, m->n_speeds);
+  s->range = m->range;
+  s->cond = m->cond;
+  s->threads = threads;
+  rc_io_progress_begin(ps, title, unit);
+  s->progress = rc_io_progress_fn;
+  s->progress_ctx = ps;
+}

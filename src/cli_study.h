@@ -125,6 +125,12 @@ int rc_cli_analysis_option(rc_cli_analysis_opts *o, int argc, char **argv, int *
 /* The fit options of the analysis options. */
 void rc_cli_analysis_fit_options(const rc_cli_analysis_opts *ao, rc_doe_options *opt);
 
+/* A study of the model's base vehicle, range and conditions at its speeds, on
+ * `threads` threads, reporting progress through *ps as "TITLE: N/M UNIT" (begun
+ * here; the caller ends it after the run). */
+void rc_cli_study_begin(rc_study *s, rc_io_progress *ps, const rc_cli_model *m, int threads,
+                        const char *title, const char *unit);
+
 /* One analysis: a design, a response at a speed, its fit. */
 typedef struct {
   const char *response;

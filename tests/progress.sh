@@ -1,5 +1,5 @@
 #!/bin/sh
-# Progress of optimize and optimize --front (issue 12): on stderr, only when stderr is a
+# Progress of optimize, optimize --front, doe and doe audit (issues 12, 9): on stderr, only when stderr is a
 # terminal. The terminal is a pty from script(1).
 . "${RC_SRCDIR:-.}/tests/tap.sh"
 rc=$RC_BIN
@@ -44,6 +44,27 @@ if command -v script >/dev/null 2>&1 &&
 else
   for d in "pty: goal seek line" "optimize under a pty" "pty: first run line" "pty: restart line" \
            "pty: last line matches stdout" "pty: stdout unchanged" "pty: --front points"; do
+    skip "$d" "script(1) cannot open a pty here"
+  done
+fi
+
+# --- doe and doe audit: "WHAT: done/total UNIT, N s left" once a run passes 1 s;
+# the full factorial of 13 factors is 8192 runs, over 1 s on one thread ---
+if script -qec "echo pty-ok" /dev/null 2>/dev/null </dev/null | grep -q pty-ok; then
+  script -qec "'$rc' doe --design full --speeds 60 --threads 1 --format csv >dpty.csv" /dev/null \
+    </dev/null | tr '\r' '\n' >dtty.txt
+  grep -Eq '^ridecomfort doe: [0-9]+/8192 runs, [0-9]+ s left +$' dtty.txt &&
+    grep -Eq '^ridecomfort doe: 8192/8192 runs, 0 s left +$' dtty.txt
+  ok $? "pty: doe of the full factorial counts its 8192 runs to the end"
+  "$rc" doe --design full --speeds 60 --threads 1 --format csv >d.csv 2>derr
+  cmp -s d.csv dpty.csv && [ ! -s derr ]
+  ok $? "doe: the same stdout without a terminal, and nothing on stderr"
+  script -qec "'$rc' doe audit --speeds 60 --threads 1 --response seat >/dev/null" /dev/null \
+    </dev/null | tr '\r' '\n' >atty.txt
+  grep -Eq '^ridecomfort doe audit: 8192/8192 full-factorial runs, 0 s left +$' atty.txt
+  ok $? "pty: doe audit counts the full factorial's runs to the end"
+else
+  for d in "pty: doe progress" "doe: stdout without a terminal" "pty: doe audit progress"; do
     skip "$d" "script(1) cannot open a pty here"
   done
 fi
