@@ -32,13 +32,13 @@ wait_for '^main effects on \(Tab completes\): seat *$'; ok $? "E asks for the re
 keys tyre_load_r Tab
 wait_for '^main effects on \(Tab completes\): tyre_load_ratio_ *$'
 ok $? "Tab completes the common start of the names"
-screen | grep -qE '^tyre_load_ratio_1  tyre_load_ratio_2  tyre_load_ratio_3  tyre_load_ratio_4 *$'
+wait_for '^tyre_load_ratio_1  tyre_load_ratio_2  tyre_load_ratio_3  tyre_load_ratio_4 *$'
 ok $? "and lists the four it could be on the key line"
 keys 1 Enter
 wait_for '│ tyre_load_ratio_1 \(1\) *$'; ok $? "the panel's heading names the response and its unit"
 want=$(doe_top3 tyre_load_ratio_1)
 wait_for "│\*$(echo "$want" | head -1 | sed 's/ /  */; s/+/\\+/')"
-[ -n "$want" ] && [ "$(panel_top3 tyre_load_ratio_1)" = "$want" ]
+[ -n "$want" ] && eventually gives "$want" panel_top3 tyre_load_ratio_1
 ok $? "its three largest effects = doe --response tyre_load_ratio_1's ($(echo $want))"
 keys k                                         # a key clears E's message: the row's help
 wait_for '^k_t: tyre_load_ratio_1 \+0\.051459 t 28\.[0-9] significant, seat '
@@ -51,7 +51,7 @@ stiff="--set k_t1=352000 --set k_t2=352000 --set k_t3=352000 --set k_t4=352000"
 # shellcheck disable=SC2086
 want=$(doe_top3 tyre_load_ratio_1 $stiff)
 wait_for "│\*$(echo "$want" | head -1 | sed 's/ /  */; s/+/\\+/')"
-[ -n "$want" ] && [ "$(panel_top3 tyre_load_ratio_1)" = "$want" ]
+[ -n "$want" ] && eventually gives "$want" panel_top3 tyre_load_ratio_1
 ok $? "after k_t +10 %: = doe --response tyre_load_ratio_1 $stiff ($(echo $want))"
 keys u
 wait_for '^k_t .* 320000 N/m'
@@ -62,14 +62,14 @@ for r in travel_1 cushion; do
   wait_for "│ $r \\(m\\) *\$"
   want=$(doe_top3 "$r")
   wait_for "│[* ]$(echo "$want" | head -1 | cut -d' ' -f1)"
-  [ -n "$want" ] && [ "$(panel_top3 "$r")" = "$want" ]
+  [ -n "$want" ] && eventually gives "$want" panel_top3 "$r"
   ok $? "$r: heading in m, top three effects = doe --response $r's ($(echo $want))"
 done
 
 # a name not in the table is refused with the list the table gives
 choose tyre
 wait_for '^tyre: no such response; one of seat, rail, z_b'; ok $? "an unknown response is refused, naming the table's"
-screen | grep -qE '│ cushion \(m\) *$'; ok $? "and the panel keeps the last one"
+wait_for '│ cushion \(m\) *$'; ok $? "and the panel keeps the last one"
 
 # the scenario keeps the choice; reopening shows it
 choose tyre_load_ratio_2

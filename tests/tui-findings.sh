@@ -20,16 +20,15 @@ keys q
 wait_file status
 fresh -- tui -p "$tmp/scen.params"
 wait_for 'design factor'
-screen >reopen.txt
-grep -q '70 km/h, road D, Wk' reopen.txt; ok $? "1: -p FILE reopens at its conditions (70 km/h, road D, Wk)"
-grep -q '1-50 Hz' reopen.txt; ok $? "1: and its band (1-50 Hz)"
-grep -Eq '^k_d .* 39895 N/m +\+1\.0%' reopen.txt; ok $? "1: the baseline came back: k_d reads +1.0 %"
-grep -q '^k_d: ' reopen.txt; ok $? "1: the selected row is k_d again"
-! grep -q '\[modified\]' reopen.txt; ok $? "1: and it is not [modified]"
+wait_for '70 km/h, road D, Wk'; ok $? "1: -p FILE reopens at its conditions (70 km/h, road D, Wk)"
+wait_for '1-50 Hz'; ok $? "1: and its band (1-50 Hz)"
+wait_for '^k_d .* 39895 N/m +\+1\.0%'; ok $? "1: the baseline came back: k_d reads +1.0 %"
+wait_for '^k_d: '; ok $? "1: the selected row is k_d again"
+! on_screen '\[modified\]'; ok $? "1: and it is not [modified] (the title is drawn: it has the speed)"
 keys q
 fresh -- tui -p "$tmp/scen.params" --speed 90
 wait_for 'design factor'
-screen | grep -q '90 km/h'; ok $? "1: a --speed on the command line wins over the file's"
+wait_for '90 km/h'; ok $? "1: a --speed on the command line wins over the file's"
 keys q y
 
 # ------------------------------- 2: a y/n question takes only its answers
@@ -41,18 +40,17 @@ keys o
 wait_for 'open another file over them'
 keys p a r a m s                               # typed as if a file name were asked for
 settle
-screen | grep -q 'ignored: answer y/n'; ok $? "2: a key that is not y/n is ignored with a hint"
-screen | grep -q 'open another file over them'; ok $? "2: the question stays open"
+wait_for 'ignored: answer y/n'; ok $? "2: a key that is not y/n is ignored with a hint"
+wait_for 'open another file over them'; ok $? "2: the question stays open"
 keys Escape
 wait_for 'nothing opened'; ok $? "2: Esc answers no"
-[ ! -e arams ] && row k_t | grep -q '+1\.0%' && screen | grep -q 'Main effects' &&
-  screen | grep -q 'design factor'
+[ ! -e arams ] && wait_for '^k_t .*\+1\.0%' && wait_for 'Main effects' && wait_for 'design factor'
 ok $? "2: nothing typed behind the question ran (no arams/, no view or mass change)"
 keys q
 wait_for 'quit without saving'
 keys x
 settle
-[ ! -s status ] && screen | grep -q 'ignored'; ok $? "2: q then x neither quits nor stays silently"
+[ ! -s status ] && wait_for 'ignored'; ok $? "2: q then x neither quits nor stays silently"
 keys y
 wait_file status; [ "$(cat status)" = 0 ]; ok $? "2: y quits"
 
@@ -74,7 +72,7 @@ keys j j j j j j j - - -                       # k_d 39500 - 3 x 395 = 38315
 wait_for '^k_d .* 38315 N/m'
 keys g u
 wait_for 'undid k_d 38315 -> 39500 N/m'; ok $? "5: u says what it undid (k_d 38315 -> 39500 N/m)"
-row k_d | grep -q ' 39500 N/m'; ok $? "5: three nudges of one row were one undo step"
+wait_for '^k_d .* 39500 N/m'; ok $? "5: three nudges of one row were one undo step"
 keys j
 wait_for '^c_d: '; ok $? "5: and the cursor went to k_d (j from there reaches c_d)"
 keys C-r
@@ -86,19 +84,18 @@ keys q
 # ----------------- 4: the baseline is visible, with every difference
 fresh -- tui
 wait_for 'design factor'
-screen | head -1 | grep -q 'base: session start, 0 diff'; ok $? "4: the title says what the baseline is"
+eventually title_has 'base: session start, 0 diff'; ok $? "4: the title says what the baseline is"
 keys j j j j j j j +                           # k_d +1 %
 keys a j j j j j j j j j j j j j +             # the all view: k_t1, not a design factor
 wait_for '^k_t1 .*\+1\.0%'
-screen | head -1 | grep -q 'base: session start, 2 diff'; ok $? "4: and how many parameters differ (2)"
+eventually title_has 'base: session start, 2 diff'; ok $? "4: and how many parameters differ (2)"
 keys d
 wait_for 'Differs from the baseline'
-screen >diff.txt
-grep -Eq '^k_d +39500 -> 39895 +N/m +\+1\.0%' diff.txt; ok $? "4: d lists k_d 39500 -> 39895 N/m +1.0 %"
-grep -Eq '^k_t1 +320000 -> 323200 +N/m +\+1\.0%' diff.txt; ok $? "4: and k_t1, a parameter outside the 13 factors"
+wait_for '^k_d +39500 -> 39895 +N/m +\+1\.0%'; ok $? "4: d lists k_d 39500 -> 39895 N/m +1.0 %"
+wait_for '^k_t1 +320000 -> 323200 +N/m +\+1\.0%'; ok $? "4: and k_t1, a parameter outside the 13 factors"
 keys q a m
 wait_for 'Modes: now and baseline'
-screen | grep -Eq '│ ?[0-9]+ +[0-9]+\.[0-9]{2} +[0-9]+\.[0-9]{2} +[0-9]\.[0-9]{3} [a-z]'
+wait_for '│ ?[0-9]+ +[0-9]+\.[0-9]{2} +[0-9]+\.[0-9]{2} +[0-9]\.[0-9]{3} [a-z]'
 ok $? "4: the modes view has a baseline column"
 keys b
 wait_for 'base: set with b, 0 diff'; ok $? "4: after b the title says so"
@@ -117,7 +114,7 @@ wait_for 'Messages of this session'
 wait_for '--band 0.5:80'; ok $? "6: L shows the whole message"
 keys q +
 wait_for '\[modified\]'
-screen | head -1 | grep -q '\[modified\]  60 km/h, road B, Wb'
+eventually title_has '\[modified\]  60 km/h, road B, Wb'
 ok $? "6: a long file name gives way in the title: [modified], speed and road stay"
 keys q y
 fresh LC_ALL=C -- tui
@@ -159,10 +156,8 @@ wait_for 'seat @ 60 km/h: significant'
 ! screen | grep -q 'm/s^2'; ok $? "9: UTF-8: every unit m/s², the study's summary too"
 keys q
 fresh TERM=linux -- tui
-wait_for 'design factor'
-sleep 0.3
-braille="$(printf '\342[\240-\243]')"
-! screen | LC_ALL=C grep -q "$braille" && screen | grep -q "m/s²"
+wait_for 'design factor' && wait_for 'seat @ 60 km/h: significant'   # drawn whole
+! braille_on_screen && wait_for "m/s²"
 ok $? "9: TERM=linux: the PSD in ASCII (no braille in the console font), units still m/s²"
 keys q
 
@@ -179,7 +174,7 @@ i=0; while [ $i -lt "$wait_ticks" ] && [ "$(ls state/ridecomfort/recovery*.param
 [ "$(ls state/ridecomfort/recovery*.params 2>/dev/null | wc -l)" -eq 2 ]; ok $? "10: two sessions hung up together leave two recovery files"
 start -- tui
 wait_for 'restore\? y/n'
-screen | grep -q '(1 of 2)'; ok $? "10: the next start offers each of them (1 of 2)"
+wait_for '\(1 of 2\)'; ok $? "10: the next start offers each of them (1 of 2)"
 keys n
 wait_for '\(2 of 2\)'; ok $? "10: and then the second"
 keys y
@@ -200,7 +195,7 @@ fresh -- tui
 wait_for 'design factor'
 keys Enter C-u +5 Enter
 wait_for "'\+5' is ambiguous: type \+5% for a change"; ok $? "10: +5 on k_t is refused as ambiguous"
-row k_t | grep -q ' 320000 N/m'; ok $? "10: and k_t stays 320000 N/m"
+wait_for '^k_t .* 320000 N/m'; ok $? "10: and k_t stays 320000 N/m"
 keys Enter C-u +5% Enter
 wait_for 'k_t 320000 -> 336000 N/m \(\+5%: a change from the baseline\)'
 ok $? "10: +5% says what it did: 320000 -> 336000 N/m, a change from the baseline"

@@ -56,6 +56,28 @@ wait_file() {
   return 1
 }
 keys() { T send-keys -t w "$@"; }
+# eventually CMD...: CMD until it succeeds, up to wait_ticks. tmux may show a frame
+# half drawn, so a check that reads the screen once can fail on a correct program;
+# each positive check of the screen is made this way (or by wait_for), never once.
+eventually() {
+  e_i=0
+  while [ $e_i -lt "$wait_ticks" ]; do
+    "$@" && return 0
+    sleep 0.1
+    e_i=$((e_i + 1))
+  done
+  return 1
+}
+# on_screen ERE: the screen shows it now (for eventually; wait_for is the same, waited)
+on_screen() { screen | grep -Eq -- "$1"; }
+# gives WANT CMD...: CMD prints WANT now (for eventually: eventually gives 0.2 cell 60 1)
+gives() { g_want=$1; shift; [ "$("$@")" = "$g_want" ]; }
+# title_has ERE: the screen's first line shows it now (for eventually)
+title_has() { screen | head -1 | grep -Eq -- "$1"; }
+# braille_on_screen [MIN]: at least MIN (default 1) lines with braille dots
+braille="$(printf '\342[\240-\243]')"   # UTF-8 of U+2800..U+28FF
+braille_on_screen() { [ "$(screen | LC_ALL=C grep -c "$braille")" -ge "${1:-1}" ]; }
+
 literal() { printf '%s' "$1" | sed 's/[][\\.*^$(){}?+|]/\\&/g'; }   # text as an ERE
 # the weighted seat r.m.s. on the screen and from eval
 seat_on_screen() { screen | grep -oE 'seat +[0-9]+\.[0-9]{4} ' | head -1 | awk '{print $2}'; }

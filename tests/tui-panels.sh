@@ -28,21 +28,19 @@ wait_for '^design factor '
 keys t
 wait_for '│Triangle 3σ now/limit  vs base$'; ok $? "t shows the triangle under the ride values"
 wait_for '│within every limit *$'; ok $? "the shipped SUV is within every limit, in words"
-want=$(tri_of_eval)
-[ "$(tri_on_screen)" = "$want" ]; ok $? "tyre ratio, travel, cushion on screen = eval's ($want; screen $(tri_on_screen))"
-seat0=$(seat_on_screen) tri0=$(tri_on_screen)
+tri0=$(tri_of_eval) seat0=$(seat_of_eval)
+eventually gives "$tri0" tri_on_screen && wait_for "seat +$seat0 "
+ok $? "tyre ratio, travel, cushion on screen = eval's ($tri0; screen $(tri_on_screen))"
 keys '>'                                       # one keystroke: k_t +10 %
 wait_for '^k_t .* 352000 N/m +\+10\.0%'
-want=$(tri_of_eval --set k_t1=352000 --set k_t2=352000 --set k_t3=352000 --set k_t4=352000)
-wait_for "│tyre [FR][LR] +$(echo "$want" | cut -d' ' -f1)/"
-seat1=$(seat_on_screen)
-tri1=$(tri_on_screen)
-[ "$tri1" = "$want" ] && [ "$seat1" != "$seat0" ] &&
-  [ "${tri1%% *}" != "${tri0%% *}" ] && [ "$(echo "$tri1" | cut -d' ' -f2)" != "$(echo "$tri0" | cut -d' ' -f2)" ] &&
-  [ "$seat1" = "$(seat_of_eval --set k_t1=352000 --set k_t2=352000 --set k_t3=352000 --set k_t4=352000)" ]
-ok $? "one keystroke moves all three corners: seat $seat0 -> $seat1, tyre and travel $tri0 -> $tri1 = eval's"
+stiff="--set k_t1=352000 --set k_t2=352000 --set k_t3=352000 --set k_t4=352000"
+# shellcheck disable=SC2086
+tri1=$(tri_of_eval $stiff) seat1=$(seat_of_eval $stiff)
+eventually gives "$tri1" tri_on_screen && wait_for "seat +$seat1 " && [ "$seat1" != "$seat0" ] &&
+  [ "${tri1%% *}" != "${tri0%% *}" ] && [ "$(echo "$tri1" | cut -d' ' -f2)" != "$(echo "$tri0" | cut -d' ' -f2)" ]
+ok $? "one keystroke moves all three corners: seat $seat0 -> $seat1, tyre and travel $tri0 -> $tri1 = eval's (screen $(tri_on_screen))"
 # a stiffer tyre raises the dynamic tyre load (quarter-car formula, issue 11): worse, +
-screen | grep -Eq '│tyre [FR][LR] .* \+[0-9.]+%$'; ok $? "the tyre ratio's change is a rise (+%)"
+wait_for '│tyre [FR][LR] .* \+[0-9.]+%$'; ok $? "the tyre ratio's change is a rise (+%)"
 keys u
 wait_for '^k_t .* 320000 N/m'
 
@@ -59,7 +57,7 @@ fresh -- tui
 wait_for '^design factor '
 keys G k k
 wait_for '^coherence: Enter types paper'; ok $? "the coherence row, under the road"
-screen | grep -q '^left-right coherence   paper (eq. 14)'; ok $? "it starts at the paper's eq. (14)"
+wait_for '^left-right coherence   paper \(eq\. 14\)'; ok $? "it starts at the paper's eq. (14)"
 keys Enter C-u 1 Enter
 wait_for '^left-right coherence   1 \(constant\)'; ok $? "Enter 1: identical tracks"
 want=$(seat_of_eval --coherence 1)
@@ -91,7 +89,7 @@ keys j j j j j j j Enter C-u 4000 Enter       # a seat 10 x softer: sags 10 x as
 wait_for '^k_d .* 4000 N/m'
 wait_for '│ sag [0-9.]+, cushion [0-9.]+ mm ! *$'; ok $? "a 4000 N/m seat sags past its limit: marked !"
 sag=$("$rc" eval --set k_d=4000 2>/dev/null | awk '/seat sag/ { printf "%.1f", $3; exit }')
-screen | grep -q "│ sag $sag,"; ok $? "the sag is eval's for k_d = 4000 ($sag mm)"
+wait_for "│ sag $sag,"; ok $? "the sag is eval's for k_d = 4000 ($sag mm)"
 
 # ---------------------------------------------------- conditions matrix
 # cell SPEED COLUMN: the matrix's value at that speed, road column 1-3 (B, C, D)
@@ -101,19 +99,23 @@ fresh -- tui
 wait_for '^design factor '
 keys x
 wait_for '│  90 +[0-9]\.[0-9]{4} +[0-9]\.[0-9]{4} +[0-9]\.[0-9]{4} *$'; ok $? "x shows the conditions matrix, 30/60/90 x B/C/D"
-screen | grep -q '│Conditions: seat Wb m/s² *$'; ok $? "of the seat, weighted"
-[ "$(cell 60 1)" = "$(seat_on_screen)" ]; ok $? "60 km/h on road B is the ride value ($(cell 60 1))"
+wait_for '│Conditions: seat Wb m/s² *$'; ok $? "of the seat, weighted"
+want=$(seat_of_eval)
+eventually gives "$want" cell 60 1 && wait_for "seat +$want "; ok $? "60 km/h on road B is the ride value ($want)"
 # the model is linear: road C has 4x road B's G_d(n0), so 2x its r.m.s., D 4x
-awk -v b="$(cell 30 1)" -v c="$(cell 30 2)" -v d="$(cell 30 3)" \
-  'BEGIN { exit !(c - 2 * b < 2e-4 && 2 * b - c < 2e-4 && d - 4 * b < 4e-4 && 4 * b - d < 4e-4) }'
-ok $? "road C is 2x road B and D 4x, at 30 km/h ($(cell 30 1) $(cell 30 2) $(cell 30 3))"
+road_scaling() {
+  set -- "$(cell 30 1)" "$(cell 30 2)" "$(cell 30 3)"
+  awk -v b="$1" -v c="$2" -v d="$3" 'BEGIN { exit !(b > 0 &&
+    c - 2 * b < 2e-4 && 2 * b - c < 2e-4 && d - 4 * b < 4e-4 && 4 * b - d < 4e-4) }'
+}
+eventually road_scaling; ok $? "road C is 2x road B and D 4x, at 30 km/h ($(cell 30 1) $(cell 30 2) $(cell 30 3))"
 want=$(seat_of_eval --speed 90 --road C)
-[ "$(cell 90 2)" = "$want" ]; ok $? "90 km/h on road C = eval --speed 90 --road C ($want)"
+eventually gives "$want" cell 90 2; ok $? "90 km/h on road C = eval --speed 90 --road C ($want)"
 keys j j j j j j j '>'                         # k_d +10 %: 43450 N/m
 wait_for '^k_d .* 43450 N/m'
 want=$(seat_of_eval --set k_d=43450 --speed 30 --road D)
 wait_for "│  30 +[0-9.]+ +[0-9.]+ +$want *\$"; ok $? "an edit recomputes it: 30 km/h, road D = eval --set k_d=43450 ($want)"
-screen | grep -Eq '│ +\+[0-9.]+% +\+[0-9.]+% +\+[0-9.]+% *$'; ok $? "each cell shows its change from the baseline"
+wait_for '│ +\+[0-9.]+% +\+[0-9.]+% +\+[0-9.]+% *$'; ok $? "each cell shows its change from the baseline"
 keys c
 wait_for '│Conditions: rail Wb m/s² *$'; ok $? "c: the rail's matrix"
 want=$(rail_of_eval() { "$rc" eval "$@" | awk '$1 == "rail" {print $2; exit}'; }; rail_of_eval --set k_d=43450)
@@ -133,10 +135,10 @@ wait_for '^pinned this design as A'; ok $? "P pins the design as A"
 keys j j j j j j j '>' P v                     # B: k_d +10 %, 43450 N/m
 wait_for '│ +now +A +B *$'; ok $? "v shows now, A and B side by side"
 s0=$(seat_of_eval) s1=$(seat_of_eval --set k_d=43450)
-[ "$(compare_row seat)" = "$s1 $s0 $s1" ]; ok $? "seat now, A, B = eval's ($s1 $s0 $s1)"
+eventually gives "$s1 $s0 $s1" compare_row seat; ok $? "seat now, A, B = eval's ($s1 $s0 $s1)"
 sag0=$("$rc" eval | awk '/seat sag/ { printf "%.1f", $3; exit }')
 sag1=$("$rc" eval --set k_d=43450 | awk '/seat sag/ { printf "%.1f", $3; exit }')
-[ "$(compare_row sag)" = "$sag1 $sag0 $sag1" ]; ok $? "and the static sag ($sag1 $sag0 $sag1 mm)"
+eventually gives "$sag1 $sag0 $sag1" compare_row sag; ok $? "and the static sag ($sag1 $sag0 $sag1 mm)"
 wait_for '│differ: A 1 B 0  \(D lists\) *$'; ok $? "it counts what differs from each"
 keys D
 wait_for '^k_d +39500 -> 43450 +N/m'; ok $? "D lists every parameter that differs (k_d 39500 -> 43450)"
@@ -164,7 +166,7 @@ keys j j j j j j j O                           # k_d over 39500 -+ 30 %: 27650..
 wait_for '^Apply\? Enter/y Esc/n: seat 0\.2255->0\.[0-9]{4} \(-[0-9.]+%\) at k_d 27650 N/m; limits hold *$'
 ok $? "O optimizes the selected factor and offers the optimum (k_d 39500 -> 27650 N/m)"
 keys Escape
-wait_for '^optimum dropped; nothing changed'; row k_d | grep -q ' 39500 N/m'
+wait_for '^optimum dropped; nothing changed' && wait_for '^k_d .* 39500 N/m'
 ok $? "Esc drops it: k_d stays 39500"
 keys O
 wait_for '^Apply\?'
@@ -173,13 +175,13 @@ wait_for '^k_d .* 27650 N/m'; ok $? "Enter applies it"
 want=$(seat_of_eval --set k_d=27650)
 wait_for "seat +$want "; ok $? "the seat is eval's for k_d = 27650 ($want)"
 keys u
-wait_for '^undid optimize k_d'; row k_d | grep -q ' 39500 N/m'; ok $? "one undo takes it back"
+wait_for '^undid optimize k_d' && wait_for '^k_d .* 39500 N/m'; ok $? "one undo takes it back"
 # keys typed while it runs are not lost: they wait for the question's answer, then run
 keys O k k
 wait_for '^Apply\?'
 keys n
 wait_for '^k_e: '; ok $? "k k typed during the run move the cursor after the answer (k_d -> k_e)"
-row k_d | grep -q ' 39500 N/m'; ok $? "and were not taken as answers: k_d stays 39500"
+wait_for '^k_d .* 39500 N/m'; ok $? "and were not taken as answers: k_d stays 39500"
 # a cushion limit of 1.8 mm (3-sigma) binds: softening stops where the cushion reaches it
 printf 'limit_cushion = 0.0018\n' >cushion.params
 fresh -- tui -p cushion.params
@@ -189,8 +191,11 @@ wait_for '^Apply\?'
 keys Enter
 wait_for '^applied the optimum'
 wait_for '│cushion +1\.8/1\.8 mm '; ok $? "under a 1.8 mm cushion limit the optimum puts the cushion on it (active)"
-k=$(row k_d | grep -oE ' [0-9]+ N/m' | head -1 | awk '{print $1}')
-awk -v k="$k" 'BEGIN { exit !(k > 27650 && k < 39500) }'; ok $? "with k_d inside the range ($k N/m)"
+k_inside() {
+  k=$(row k_d | grep -oE ' [0-9]+ N/m' | head -1 | awk '{print $1}')
+  awk -v k="$k" 'BEGIN { exit !(k > 27650 && k < 39500) }'
+}
+eventually k_inside; ok $? "with k_d inside the range ($k N/m)"
 keys Space j Space O                          # k_d and c_d marked
 wait_for '^Apply\? .* at k_d [0-9]+ N/m, c_d [0-9]+ N'; ok $? "Space marks factors: O optimizes them together"
 keys n k Space j Space G O                     # both unmarked, then a condition row
@@ -211,16 +216,16 @@ keys e
 wait_for '^event KIND:HEIGHT:LENGTH \(bump, pothole, hump; m\): bump:0\.05:0\.5'; ok $? "e asks for the event, a 50 mm bump offered"
 keys Enter
 wait_for '│0 +4 s  ±[0-9.]+ *$'; ok $? "it drives it for 4 s and draws the seat's trace"
+event_cols() { echo "$(event_col 1)|$(event_col 2)"; }   # now|base
 want=$(drive_of)
-[ "$(event_col 1)" = "$want" ] && [ "$(event_col 2)" = "$want" ]
+eventually gives "$want|$want" event_cols
 ok $? "VDV, MTVV, peak, rail VDV now and base = drive's ($want; screen $(event_col 1))"
-braille="$(printf '\342[\240-\243]')"
-[ "$(screen | LC_ALL=C grep -c "│ *$braille")" -ge 3 ]; ok $? "the trace is braille dots, rows of them"
+trace_rows() { [ "$(screen | LC_ALL=C grep -c "│ *$braille")" -ge 3 ]; }
+eventually trace_rows; ok $? "the trace is braille dots, rows of them"
 keys j j j j j j j '>'                         # k_d +10 %: the drive again
 wait_for '^k_d .* 43450 N/m'
 want=$(drive_of --set k_d=43450) base=$(drive_of)
-wait_for "│VDV +$(echo "$want" | cut -d' ' -f1) "
-[ "$(event_col 1)" = "$want" ] && [ "$(event_col 2)" = "$base" ]
+eventually gives "$want|$base" event_cols
 ok $? "an edit drives it again: now = drive --set k_d=43450 ($want), base unchanged"
 keys e C-u bump:x Enter
 wait_for "^'bump:x' is not an event"; ok $? "a bad event is refused with a reason"
@@ -252,12 +257,13 @@ bd_of() { "$rc" eval --breakdown "$@" | awk -v o="$1" '
   s == 1 && /^    [0-9.]+-[0-9.]+ Hz +[0-9.]+ %/ { b = b " " $1 ":" $3 }
   s == 1 && !m && /^    [0-9.]+ Hz [a-z_0-9]+ +-?[0-9.]+ %/ { m = $1 " Hz " $3 " " $4 }
   END { print b "|" m }'; }
-want=$(bd_of)
-got=$(screen | awk '{ split($0, a, "│"); n = split(a[2], f, " ") }
+bd_on_screen() { screen | awk '{ split($0, a, "│"); n = split(a[2], f, " ") }
   f[1] ~ /^[0-9.]+-[0-9.]+$/ && f[2] ~ /%$/ { sub(/%/, "", f[2]); b = b " " f[1] ":" f[2] }
   !m && f[2] == "Hz" && f[4] ~ /%$/ { sub(/%/, "", f[4]); m = f[1] " Hz " f[3] " " f[4] }
-  END { print b "|" m }')
-[ "$got" = "$want" ]; ok $? "band shares and the largest mode = eval --breakdown's ($want)"
+  END { print b "|" m }'; }
+want=$(bd_of)
+eventually gives "$want" bd_on_screen
+ok $? "band shares and the largest mode = eval --breakdown's ($want; screen $(bd_on_screen))"
 keys j j j j j j j '>'
 wait_for '^k_d .* 43450 N/m'
 want=$(bd_of --set k_d=43450)

@@ -27,7 +27,7 @@ wait_for '^Sobol [0-9]+/7680 runs; Esc cancels *$'; ok $? "S runs the Sobol stud
 wait_for '│Sobol N=512 ±20% seat *$'; ok $? "the panel's heading names N, the range and the response"
 keys g '>'                                   # keys go on: k_t +10 %
 wait_for '^k_t .* 352000 N/m +\+10\.0%'
-screen | grep -Eq '│running: [0-9]+/7680 runs; Esc *$'
+wait_for '│running: [0-9]+/7680 runs; Esc *$'
 ok $? "keys act while it runs (k_t 320000 -> 352000 with the study still running)"
 keys u                                       # back to the design the study is for
 wait_for '^k_t .* 320000 N/m +0\.0%'
@@ -35,16 +35,16 @@ wait_for '^Sobol N = 512 done in [0-9.]+ s: seat led by '; ok $? "it says when i
 wait_for '│input +S1 +ST +±ST *$'
 ! screen | grep -q 'earlier design'; ok $? "the result is for the design now (not marked earlier)"
 want=$(cli_rows seat)
-got=$(panel_rows)
-[ -n "$want" ] && [ "$(echo "$got" | head -1)" = "$(echo "$want" | head -1)" ]
-ok $? "seat: the top factor, S1, ST and its interval = sensitivity's ($(echo "$want" | head -1); panel $(echo "$got" | head -1))"
-n=$(echo "$got" | wc -l)
-[ "$n" -ge 5 ] && [ "$got" = "$(echo "$want" | head -"$n")" ]
+first_row() { panel_rows | head -1; }
+[ -n "$want" ] && eventually gives "$(echo "$want" | head -1)" first_row
+ok $? "seat: the top factor, S1, ST and its interval = sensitivity's ($(echo "$want" | head -1); panel $(first_row))"
+rows_are_clis() { got=$(panel_rows); n=$(echo "$got" | wc -l); [ "$n" -ge 5 ] && [ "$got" = "$(echo "$want" | head -"$n")" ]; }
+eventually rows_are_clis
 ok $? "seat: the $n rows shown are sensitivity's first $n, in its order"
 keys c                                       # the rail's
 wait_for '│Sobol N=512 ±20% rail *$'
 want=$(cli_rows rail)
-[ -n "$want" ] && [ "$(panel_rows | head -1)" = "$(echo "$want" | head -1)" ]
+[ -n "$want" ] && eventually gives "$(echo "$want" | head -1)" first_row
 ok $? "rail: the top factor = sensitivity's ($(echo "$want" | head -1); panel $(panel_rows | head -1))"
 keys c
 # an edit makes the result an earlier design's; S runs a new study, Esc cancels it

@@ -21,15 +21,15 @@ ok $? "a bad parameter file: FILE:LINE, exit 2, before any screen"
 # ---------------------------------------------------------------- start
 start -- tui
 wait_for 'design factor'; ok $? "starts: the design table is on the screen"
-screen >start.txt
-grep -q '^k_t  tyre stiffness' start.txt; ok $? "k_t is the first row"
-grep -q 'Ride r.m.s.' start.txt && grep -q 'Main effects' start.txt && grep -q 'PSD seat' start.txt
+wait_for '^k_t  tyre stiffness'; ok $? "k_t is the first row"
+wait_for 'Ride r.m.s.' && wait_for 'Main effects' && wait_for 'PSD seat'
 ok $? "ride, main effects and PSD regions"
-grep -q '^k_t: ' start.txt; ok $? "the cursor starts on k_t (status line explains it)"
+wait_for '^k_t: '; ok $? "the cursor starts on k_t (status line explains it)"
 wait_for 'seat @ 60 km/h: significant'; ok $? "the DOE library's summary under the table"
-[ "$(seat_on_screen)" = "$(seat_of_eval)" ]; ok $? "seat on screen = eval's seat ($(seat_on_screen))"
-braille="$(printf '\342[\240-\243]')"   # UTF-8 of U+2800..U+28FF
-LC_ALL=C grep -q "$braille" start.txt; ok $? "the PSD is drawn in braille in a UTF-8 locale"
+want=$(seat_of_eval)
+wait_for "seat +$want "; ok $? "seat on screen = eval's seat ($want)"
+eventually braille_on_screen; ok $? "the PSD is drawn in braille in a UTF-8 locale"
+screen >start.txt
 cols() { LC_ALL=C sed "s/$(printf '[\200-\277]')//g" "$@"; }   # one byte a character
 [ "$(cols start.txt | LC_ALL=C awk 'length > 80' | wc -l)" -eq 0 ]; ok $? "nothing wider than 80 columns"
 
@@ -40,7 +40,7 @@ keys +
 wait_for '^k_d .* 39895 N/m +\+1\.0% +\+0\.03'; ok $? "+ nudges k_d 1 %: 39895 N/m, +1.0 %, level +0.03"
 want=$(seat_of_eval --set k_d=39895)
 wait_for "seat +$want "; ok $? "seat on screen = eval --set k_d=39895 ($want)"
-screen | grep -q '\[modified\]'; ok $? "the title says modified"
+wait_for '\[modified\]'; ok $? "the title says modified"
 
 keys u
 wait_for '^k_d .* 39500 N/m'; ok $? "u restores k_d to 39500"
@@ -80,16 +80,21 @@ wait_for 'design factor'
 keys '?'
 wait_for 'workbench: keys'; ok $? "? opens the help"
 "$rc" tui --keys >keys.txt
-wait_for "$(literal "$(head -1 keys.txt | cut -f2)")"   # drawn whole, not half (tmux)
-screen >help.txt
+# the first page is drawn whole once its first entry and its last line are there
+wait_for "$(literal "$(head -1 keys.txt | cut -f2)")" && wait_for 'any other key returns *$'
+screen >help1.txt
 keys NPage                                    # a short screen scrolls the rest
 wait_for "$(literal "$(tail -1 keys.txt | cut -f2)")"
-screen >>help.txt
-missing=""
-while IFS="$(printf '\t')" read -r k what; do
-  grep -qF -- "$k" help.txt && grep -qF -- "$what" help.txt || missing="$missing [$k]"
-done <keys.txt
-[ -z "$missing" ]; ok $? "help lists every entry of the key table ($(wc -l <keys.txt) entries)$missing"
+help_lists_all() {  # page 1 and the screen now (page 2, read again until whole)
+  { cat help1.txt; screen; } >help.txt
+  missing=""
+  while IFS="$(printf '\t')" read -r k what; do
+    grep -qF -- "$k" help.txt && grep -qF -- "$what" help.txt || missing="$missing [$k]"
+  done <keys.txt
+  [ -z "$missing" ]
+}
+eventually help_lists_all
+ok $? "help lists every entry of the key table ($(wc -l <keys.txt) entries)$missing"
 # the keys the issue names, independently of the table
 need="Up Down Left Right h j k l + - > < Enter u C-r r R b s o q ? F1"
 absent=""
@@ -110,7 +115,10 @@ done <keys.txt
 # -------------------------------------------------------------- modes view
 keys m
 wait_for 'Modes: now and baseline'; ok $? "m shows the modes"
-[ "$(screen | grep -cE '│ ?[0-9]+ +[0-9]+\.[0-9]{2} +[0-9]+\.[0-9]{2} +[0-9]+\.[0-9]{3} [a-z]')" -eq 13 ]; ok $? "13 modes"
+thirteen_modes() {
+  [ "$(screen | grep -cE '│ ?[0-9]+ +[0-9]+\.[0-9]{2} +[0-9]+\.[0-9]{2} +[0-9]+\.[0-9]{3} [a-z]')" -eq 13 ]
+}
+eventually thirteen_modes; ok $? "13 modes"
 keys m
 wait_for 'Main effects'
 
@@ -125,11 +133,11 @@ wait_for 'saved .*saved.params'; ok $? "saved"
 [ "$(grep -v '^limit_' saved.params | grep -c '^[a-zA-Z_0-9]* *= ')" -eq 55 ]; ok $? "the file has all 55 parameters"
 grep -q '^k_d  = 41475$' saved.params; ok $? "with k_d = 41475"
 opts=$(sed -n 's/^#   ridecomfort eval -p FILE //p' saved.params)
-onscreen=$(seat_on_screen)
-[ "$onscreen" = "$(seat_of_eval -p saved.params --speed 70 --road C)" ]
-ok $? "eval -p saved.params --speed 70 --road C gives the seat on screen ($onscreen)"
+want=$(seat_of_eval -p saved.params --speed 70 --road C)
+wait_for "seat +$want "
+ok $? "eval -p saved.params --speed 70 --road C gives the seat on screen ($want)"
 # shellcheck disable=SC2086
-[ "$onscreen" = "$(seat_of_eval -p saved.params $opts)" ]; ok $? "so do the options the file names ($opts)"
+[ "$want" = "$(seat_of_eval -p saved.params $opts)" ]; ok $? "so do the options the file names ($opts)"
 echo "k_d = 1" >other.params
 keys s C-u "$tmp/other.params" Enter
 wait_for 'other.params exists: overwrite'; ok $? "saving over another file asks first"
@@ -181,17 +189,19 @@ wait_file status; [ "$(cat status)" = 0 ]; ok $? "q without changes quits at onc
 # --------------------------------------------------- monochrome, ASCII
 start -- tui
 wait_for 'design factor'
-T capture-pane -e -p -t w | grep -q "$(printf '\033')\[3[1-7]m\|$(printf '\033')\[[0-9;]*;3[1-7]m"
-ok $? "colours where the terminal has them"
+colours_on_screen() {
+  T capture-pane -e -p -t w | grep -q "$(printf '\033')\[3[1-7]m\|$(printf '\033')\[[0-9;]*;3[1-7]m"
+}
+eventually colours_on_screen; ok $? "colours where the terminal has them"
 keys q
 start NO_COLOR=1 -- tui
-wait_for 'design factor'
+wait_for 'design factor' && wait_for 'seat @ 60 km/h: significant'   # drawn whole: no colour
 ! T capture-pane -e -p -t w | grep -q "$(printf '\033')\[\([0-9;]*;\)\?3[1-7]m"
 ok $? "NO_COLOR: attributes only"
 keys q
 start LC_ALL=C -- tui --no-color
-wait_for 'design factor'
-screen | grep -q 'm/s^2' && ! screen | LC_ALL=C grep -q "$braille"; ok $? "C locale: ASCII units and plot"
+wait_for 'design factor' && wait_for 'seat @ 60 km/h: significant'
+wait_for 'm/s\^2' && ! braille_on_screen; ok $? "C locale: ASCII units and plot"
 keys q
 
 # ------------------------------------------------- replay (the benchmark)
