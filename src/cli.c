@@ -26,7 +26,8 @@ const char rc_cli_model_help[] =
     "      --speed KMH       vehicle speed, 1-1000 km/h (default 60); eval, doe,\n"
     "                        sensitivity and report take a list such as 30,60,90\n"
     "      --road CLASS      ISO 8608 road class A..H (default B)\n"
-    "      --gd0 M3          or the roughness G_d(n0) in m^3 per cycle/m (n0 = 0.1)\n"
+    "      --gd0 M3          or the roughness G_d(n0) in m^3 per cycle/m (n0 = 0.1),\n"
+    "                        1e-9 to 1 (class H's mean is 0.262)\n"
     "      --waviness W      road PSD exponent w, 0.5-5 (default 2)\n"
     "      --iri X           or the G_d(n0) whose IRI is X m/km (Golden Car, spectral)\n"
     "      --weighting NAME  wb (default), wk, wd or none\n"
@@ -314,6 +315,16 @@ static int opt_level(rc_cli_model *m, const char *v)
   return rc_cli_push(m->levels, &m->n_levels, RC_MAX_SETS, "--level", v);
 }
 
+int rc_cli_gd0_refused(const char *option, const char *text, double gd0)
+{
+  if (gd0 >= RC_GD0_MIN && gd0 <= RC_GD0_MAX)
+    return 0;
+  rc_error("%s: '%s' is outside the roughness the model takes, %g to %g m^3 per cycle/m "
+           "(ISO 8608 class A's mean is 1.6e-05, class H's 0.262)", option, text, RC_GD0_MIN,
+           RC_GD0_MAX);
+  return -1;
+}
+
 static int opt_gd0(rc_cli_model *m, const char *v)
 {
   if (m->road_given) {
@@ -322,6 +333,8 @@ static int opt_gd0(rc_cli_model *m, const char *v)
   }
   m->gd0_given = 1;
   if (parse_positive("--gd0", v, &m->cond.gd0))
+    return -1;
+  if (rc_cli_gd0_refused("--gd0", v, m->cond.gd0))
     return -1;
   const char c = rc_road_class_of(m->cond.gd0);
   snprintf(m->road, sizeof m->road, c ? "%c" : "custom", c);
@@ -556,8 +569,13 @@ int rc_cli_model_finish(rc_cli_model *m)
     if (apply_set(m, m->sets[i]))
       return RC_EXIT_USAGE;
   m->params = m->base;
-  if (m->iri > 0)
+  if (m->iri > 0) {
     m->cond.gd0 = rc_iri_to_gd0(m->iri, m->cond.waviness);
+    char text[64];
+    snprintf(text, sizeof text, "%g m/km (G_d(n0) = %g m^3)", m->iri, m->cond.gd0);
+    if (rc_cli_gd0_refused("--iri", text, m->cond.gd0))
+      return RC_EXIT_USAGE;
+  }
   for (size_t i = 0; i < m->n_levels; ++i)
     if (apply_level(m, m->levels[i]))
       return RC_EXIT_USAGE;

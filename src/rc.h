@@ -387,7 +387,16 @@ typedef struct {
   double coherence;        /* the constant, 0..1, for RC_COHERENCE_CONSTANT */
 } rc_conditions;
 
+/* The roughness G_d(n0) the model takes, m^3 per cycle/m: from far below class A's
+ * geometric mean (16e-6) to about four times class H's (0.262), the roughest road
+ * ISO 8608 classifies. Beyond, a ride model's numbers describe no road (and near
+ * 1e300 they overflow). */
+#define RC_GD0_MIN 1e-9
+#define RC_GD0_MAX 1.0
+
 void rc_conditions_default(rc_conditions *c);   /* 60 km/h, class B, w 2, Wb, 0.5-80 Hz */
+/* RC_ERR_RANGE unless speed, G_d(n0) (RC_GD0_MIN..RC_GD0_MAX), waviness, weighting,
+ * band and coherence are each in the model's range. */
 rc_status rc_conditions_check(const rc_conditions *c);
 
 typedef struct {

@@ -155,10 +155,12 @@ static rc_status commit(rc_tui_state *s, const rc_tui_snapshot *next, char *msg,
   st = rc_conditions_check(&next->now.cond);
   if (st != RC_OK) {
     const rc_conditions *c = &next->now.cond;
-    say(msg, size, "%s; value kept",
-        !(c->speed_kmh > 0) ? "speed must be > 0 km/h"
-        : !(c->gd0 > 0)     ? "G_d(n0) must be > 0"
-                            : "band outside what the model evaluates");
+    if (!(c->gd0 >= RC_GD0_MIN && c->gd0 <= RC_GD0_MAX))
+      say(msg, size, "G_d(n0) must be %g to %g m^3 (class A 1.6e-05, H 0.262); value kept",
+          RC_GD0_MIN, RC_GD0_MAX);
+    else
+      say(msg, size, "%s; value kept",
+          !(c->speed_kmh > 0) ? "speed must be > 0 km/h" : "band outside what the model evaluates");
     return st;
   }
   rc_tui_snapshot cur = *next;

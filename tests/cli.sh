@@ -67,6 +67,20 @@ awk -v b="$s_b" -v c="$s_c" 'BEGIN { r = c / b; exit !(r > 1.999999999 && r < 2.
 ok $? "road C gives twice the seat r.m.s. of road B"
 "$rc" eval --gd0 256e-6 --format csv | tail -1 | cut -d, -f2 | grep -qx C; ok $? "--gd0 of a class mean is named by its class"
 "$rc" eval --gd0 1e-4 --format csv | tail -1 | cut -d, -f2 | grep -qx custom; ok $? "--gd0 elsewhere is custom"
+# the model is linear in the road: G_d(n0) = 1 m^3, the roughest it takes, is
+# 1 / 64e-6 = 15625 x road B's, so every r.m.s. is sqrt(15625) = 125 x B's (to the
+# integrator's 1e-6)
+b=$("$rc" eval --format csv | tail -1 | cut -d, -f8) g1=$("$rc" eval --gd0 1 --format csv | tail -1 | cut -d, -f8)
+awk -v b="$b" -v g="$g1" 'BEGIN { r = g / (125 * b); exit !(r > 1 - 1e-6 && r < 1 + 1e-6) }'
+ok $? "--gd0 1, the upper end, is accepted: seat 125 x road B's ($g1 / $b)"
+"$rc" eval --gd0 1e-9 >/dev/null; ok $? "--gd0 1e-9, the lower end, is accepted"
+expect_error "--gd0 past the upper end" \
+  "^ridecomfort: --gd0: '1.000001' is outside the roughness the model takes, 1e-09 to 1 m^3 per cycle/m (ISO 8608 class A's mean is 1.6e-05, class H's 0.262)$" \
+  eval --gd0 1.000001
+expect_error "--gd0 under the lower end" "^ridecomfort: --gd0: '9.9e-10' is outside the roughness" eval --gd0 9.9e-10
+expect_error "an --iri past class H" "^ridecomfort: --iri: '1e+06 m/km (G_d(n0) = [0-9.e+]* m^3)' is outside the roughness" eval --iri 1e6
+expect_error "an optimize condition past class H" "^ridecomfort: --at: '60/2' is outside the roughness" \
+  optimize --vary c_sf --minimize seat --at 60/2
 
 # params --dump round-trips
 "$rc" params --dump >dump.params; ok $? "params --dump"

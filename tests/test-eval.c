@@ -378,6 +378,9 @@ static void check_conditions(void)
     {"G_d(n0) 0", 60, 0, 2, 0.5, 80, RC_WEIGHT_WB},
     {"G_d(n0) < 0", 60, -64e-6, 2, 0.5, 80, RC_WEIGHT_WB},
     {"G_d(n0) NaN", 60, NAN, 2, 0.5, 80, RC_WEIGHT_WB},
+    {"G_d(n0) just past 1 m^3 (4 x class H's mean)", 60, 1.000001, 2, 0.5, 80, RC_WEIGHT_WB},
+    {"G_d(n0) 1e307 (every mean square overflows)", 60, 1e307, 2, 0.5, 80, RC_WEIGHT_WB},
+    {"G_d(n0) just under 1e-9 m^3", 60, 0.99e-9, 2, 0.5, 80, RC_WEIGHT_WB},
     {"waviness NaN", 60, 64e-6, NAN, 0.5, 80, RC_WEIGHT_WB},
     {"waviness inf", 60, 64e-6, INFINITY, 0.5, 80, RC_WEIGHT_WB},
     {"band f1 = f2", 60, 64e-6, 2, 10, 10, RC_WEIGHT_WB},
@@ -396,6 +399,11 @@ static void check_conditions(void)
     c.f1 = bad[k].f1, c.f2 = bad[k].f2, c.weighting = (rc_weighting)bad[k].weighting;
     is_int(rc_conditions_check(&c), RC_ERR_RANGE, "rc_conditions_check rejects %s", bad[k].what);
   }
+  c = good;
+  c.gd0 = 1;
+  is_int(rc_conditions_check(&c), RC_OK, "rc_conditions_check takes G_d(n0) = 1 m^3, the upper end");
+  c.gd0 = 1e-9;
+  is_int(rc_conditions_check(&c), RC_OK, "rc_conditions_check takes G_d(n0) = 1e-9 m^3, the lower end");
   /* rc_eval_run passes the rejection on and leaves the result alone. */
   rc_params p;
   rc_params_default(&p);

@@ -226,6 +226,10 @@ static void test_typed(void)
   is_double_rel(s.now.cond.gd0, 2e-5, 0, "road as G_d(n0) in m^3");
   ok(rc_tui_set_text(&s, kind_row(RC_TUI_ROW_ROAD), "J", msg, sizeof msg) != RC_OK,
      "road J is refused");
+  ok(rc_tui_set_text(&s, kind_row(RC_TUI_ROW_ROAD), "2", msg, sizeof msg) != RC_OK &&
+         s.now.cond.gd0 == 2e-5 && strstr(msg, "G_d(n0) must be 1e-09 to 1 m^3") &&
+         strstr(msg, "value kept"),
+     "road 2 m^3 (past class H) is refused, the road kept: %s", msg);
   rc_tui_set_text(&s, kind_row(RC_TUI_ROW_WEIGHTING), "WK", msg, sizeof msg);
   ok(s.now.cond.weighting == RC_WEIGHT_WK, "weighting typed in any case");
   ok(rc_tui_set_text(&s, kind_row(RC_TUI_ROW_WEIGHTING), "wx", msg, sizeof msg) != RC_OK,

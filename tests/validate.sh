@@ -26,18 +26,30 @@ for cmd in "eval" "eval --format csv" "eval --format json" "modes" "modes --form
   ! grep -qiwE 'nan|-nan|inf|-inf' out && ! grep -q 'On entry' out err
   ok $? "$cmd of a lightly damped design prints no nan/inf and no LAPACK message"
 done
-# Every command that prints numbers refuses (exit 1, one line naming the step, no
-# output, no file) rather than print inf or nan. A road of G_d(n0) = 1e307 m^3 (a legal
-# finite number) makes every mean square overflow: r.m.s., PSD and doses are inf.
+# Every command that takes a road refuses one past ISO 8608's roughest class at once:
+# exit 2, one line naming the option and the range, no output, no file. A G_d(n0) of
+# 1e307 m^3 (a legal finite number) would make every mean square overflow.
 for cmd in "psd" "psd --output all" "sweep --vary c_sf=1000:3000:3" "optimize --vary c_sf --minimize seat" \
            "doe" "doe -o study" "drive --duration 2" "drive --duration 2 -o hist.csv" "eval --format json" \
            "sensitivity -N 8" "profile"; do
   rm -rf study hist.csv
   # shellcheck disable=SC2086
   "$rc" $cmd --gd0 1e307 >out 2>err; status=$?
-  [ $status -eq 1 ] && [ ! -s out ] && [ "$(wc -l <err)" -eq 1 ] && grep -qE 'not finite|overflow' err &&
+  [ $status -eq 2 ] && [ ! -s out ] && [ "$(wc -l <err)" -eq 1 ] &&
+    grep -q "^ridecomfort: --gd0: '1e307' is outside the roughness the model takes, 1e-09 to 1 m^3" err &&
     [ ! -e study ] && [ ! -e hist.csv ]
-  ok $? "$cmd on a road that overflows: refused with exit 1 and a reason, nothing printed (status $status: $(head -c 160 err))"
+  ok $? "$cmd on a road past class H: refused with exit 2 and the range, nothing printed (status $status: $(head -c 160 err))"
+done
+# What a measured profile can still make overflow (heights of 1e200 m): refused with
+# exit 1 and a reason, nothing printed, no file
+awk 'BEGIN { for (i = 0; i <= 4000; i++) printf "%.2f,%g,%g\n", i * 0.05, (i % 7) * 1e200, (i % 5) * 1e200 }' >huge.csv
+for cmd in "drive --duration 2" "drive --duration 2 -o hist.csv" "profile"; do
+  rm -f hist.csv
+  # shellcheck disable=SC2086
+  "$rc" $cmd --profile huge.csv >out 2>err; status=$?
+  [ $status -eq 1 ] && [ ! -s out ] && [ "$(wc -l <err)" -eq 1 ] && grep -qE 'not finite|overflow' err &&
+    [ ! -e hist.csv ]
+  ok $? "$cmd --profile of 1e200 m heights: refused with exit 1 and a reason, nothing printed (status $status: $(head -c 160 err))"
 done
 # A flat road: the doses are zero and their ratios undefined, shown as '-', not nan.
 awk 'BEGIN { for (i = 0; i <= 4000; i++) printf "%.2f,0,0\n", i * 0.05 }' >flat.csv
