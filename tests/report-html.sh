@@ -73,7 +73,8 @@ chromium=$(command -v chromium || command -v chromium-browser) || {
 browse() {
   page=$1; shift
   timeout 180 "$chromium" --headless --disable-gpu --no-sandbox --user-data-dir="$tmp/profile" \
-    --no-first-run --hide-scrollbars "$@" "file://$tmp/$page" >chromium.log 2>&1
+    --no-first-run --hide-scrollbars --run-all-compositor-stages-before-draw \
+    --virtual-time-budget=10000 "$@" "file://$tmp/$page" >chromium.log 2>&1
 }
 # The same page with every figure replaced by a white PNG of its size: it lays out
 # the same, so the rows where the two screenshots differ are the figures.

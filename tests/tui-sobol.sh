@@ -53,9 +53,9 @@ wait_for '│earlier design: S reruns *$'; ok $? "after an edit the panel says i
 keys S
 wait_for '│running: [0-9]+/7680 runs; Esc *$'
 keys Escape
-settle
-! screen | grep -Eq 'Sobol [0-9]+/7680|running:'; ok $? "Esc: nothing of the study runs on"
 wait_for '^Sobol study cancelled; the panel keeps the last one *$'; ok $? "Esc says it cancelled the study"
+settle   # the cancel is drawn (it waited for that, not for a time): no progress comes back
+! screen | grep -Eq 'Sobol [0-9]+/7680|running:'; ok $? "Esc: nothing of the study runs on"
 keys S
 wait_for '│running: '
 keys S
