@@ -351,84 +351,109 @@ static int run_front(const optimize_opts *o, rc_opt_problem *pb, rc_format fmt)
   return status;
 }
 
-int rc_cmd_optimize(int argc, char **argv)
+/* The objective of the problem: --target's response and value (goal seek, *goal set),
+ * or --minimize's response. 0, or -1 after a message. */
+static int optimize_objective(const optimize_opts *o, rc_opt_problem *pb, int *goal,
+                              double *target)
 {
-  rc_cli_model m;
-  optimize_opts o;
-  memset(&o, 0, sizeof o);
-  rc_cli_model_init(&m);
-  rc_cli_vary_init(&o.st, &m);
-  rc_format fmt = RC_FMT_TEXT;
+  *goal = o->target != NULL;
+  if (*goal) {
+    if (pb->n_vars != 1 || pb->n_limits) {
+      rc_error("--target: goal seek takes exactly one --vary and no --subject-to");
+      return -1;
+    }
+    return parse_target(o->target, &pb->objective, target);
+  }
+  const int q = rc_quantity_lookup(o->minimize);
+  if (q < 0) {
+    rc_cli_vary_unknown("--minimize", o->minimize);
+    return -1;
+  }
+  pb->objective = (size_t)q;
+  return 0;
+}
+
+/* The options into *o and the problem into *pb: RC_CLI_CONTINUE, or the exit status
+ * (help, or a refusal after its message). */
+static int optimize_parse(int argc, char **argv, rc_cli_model *m, optimize_opts *o,
+                          rc_format *fmt, rc_opt_problem *pb, int *goal, double *target)
+{
+  memset(o, 0, sizeof *o);
+  rc_cli_model_init(m);
+  rc_cli_vary_init(&o->st, m);
   const char *const help[] = {optimize_usage, rc_cli_model_help, NULL};
-  int status = rc_cli_parse_model(argc, argv, help, &fmt, &m, optimize_option, &o);
+  int status = rc_cli_parse_model(argc, argv, help, fmt, m, optimize_option, o);
   if (status != RC_CLI_CONTINUE)
     return status;
-  const int goal = o.target != NULL;
-  if (!!o.minimize == goal) {
+  if (!!o->minimize == (o->target != NULL)) {
     rc_error("optimize: give --minimize RESPONSE or --target RESPONSE=VALUE; see "
              "'ridecomfort optimize --help'");
     return RC_EXIT_USAGE;
   }
-  rc_opt_problem pb;
-  if (rc_cli_vary_finish(&o.st, &pb))
+  if (rc_cli_vary_finish(&o->st, pb) || optimize_objective(o, pb, goal, target))
     return RC_EXIT_USAGE;
-  double target = 0;
-  if (goal) {
-    if (pb.n_vars != 1 || pb.n_limits) {
-      rc_error("--target: goal seek takes exactly one --vary and no --subject-to");
-      return RC_EXIT_USAGE;
-    }
-    if (parse_target(o.target, &pb.objective, &target))
-      return RC_EXIT_USAGE;
-  } else {
-    const int q = rc_quantity_lookup(o.minimize);
-    if (q < 0) {
-      rc_cli_vary_unknown("--minimize", o.minimize);
-      return RC_EXIT_USAGE;
-    }
-    pb.objective = (size_t)q;
+  pb->max_evals = (size_t)o->max_evals;
+  if (o->front && *goal) {
+    rc_error("--front: a front needs --minimize, not --target");
+    return RC_EXIT_USAGE;
   }
-  pb.max_evals = (size_t)o.max_evals;
-  if (o.front) {
-    if (goal) {
-      rc_error("--front: a front needs --minimize, not --target");
-      return RC_EXIT_USAGE;
-    }
-    if (o.output) {
-      rc_error("--front: a front is many designs; -o writes one (drop -o, or run without "
-               "--front)");
-      return RC_EXIT_USAGE;
-    }
-    return run_front(&o, &pb, fmt);
+  if (o->front && o->output) {
+    rc_error("--front: a front is many designs; -o writes one (drop -o, or run without "
+             "--front)");
+    return RC_EXIT_USAGE;
   }
+  return RC_CLI_CONTINUE;
+}
 
+/* The result in the format asked for, -o's parameter file, and a line on stderr
+ * when it is not an optimum reached: the exit status. */
+static int optimize_emit(const optimize_opts *o, const rc_cli_model *m, const rc_opt_problem *pb,
+                         const rc_opt_result *r, rc_format fmt, int goal, double target,
+                         double seconds)
+{
+  if (fmt == RC_FMT_TEXT)
+    emit_text(o, pb, r, goal, target, seconds);
+  else if (fmt == RC_FMT_CSV)
+    emit_csv(pb, r, seconds);
+  else
+    emit_json(pb, r, seconds);
+  if (o->output && write_params(o->output, pb, r, m->name))
+    return RC_EXIT_FAILURE;
+  if (r->outcome == RC_OPT_INFEASIBLE)
+    rc_error("optimize: no design in the ranges meets every limit");
+  else if (r->outcome == RC_GOAL_UNREACHABLE)
+    rc_error("optimize: %s = %g is not reached in the range; closest %.6g at %s = %.6g",
+             rc_quantity_name(pb->objective), target, r->objective, rc_opt_var_name(&pb->vars[0]),
+             r->x[0]);
+  else if (r->outcome == RC_OPT_MAXEVAL)
+    rc_error("optimize: not converged in %zu evaluations (--max-evals)", r->evaluations);
+  const int done = r->outcome == RC_OPT_OPTIMUM || r->outcome == RC_GOAL_REACHED;
+  return done ? RC_EXIT_OK : RC_EXIT_FAILURE;
+}
+
+int rc_cmd_optimize(int argc, char **argv)
+{
+  rc_cli_model m;
+  optimize_opts o;
+  rc_format fmt = RC_FMT_TEXT;
+  rc_opt_problem pb;
+  int goal = 0;
+  double target = 0;
+  int status = optimize_parse(argc, argv, &m, &o, &fmt, &pb, &goal, &target);
+  if (status != RC_CLI_CONTINUE)
+    return status;
+  if (o.front)
+    return run_front(&o, &pb, fmt);
   rc_opt_result r;
   rc_cli_opt_progress prog;
   rc_cli_opt_progress_init(&prog, "optimize", &pb);
   const double t0 = rc_io_now();
-  rc_status s = goal ? rc_goal_seek(&pb, target, &r) : rc_optimize(&pb, &r);
+  const rc_status st = goal ? rc_goal_seek(&pb, target, &r) : rc_optimize(&pb, &r);
   const double seconds = rc_io_now() - t0;
   rc_cli_opt_progress_end(&prog);
-  if (s != RC_OK) {
-    rc_error("optimize: %s", rc_strerror(s));
+  if (st != RC_OK) {
+    rc_error("optimize: %s", rc_strerror(st));
     return RC_EXIT_FAILURE;
   }
-  if (fmt == RC_FMT_TEXT)
-    emit_text(&o, &pb, &r, goal, target, seconds);
-  else if (fmt == RC_FMT_CSV)
-    emit_csv(&pb, &r, seconds);
-  else
-    emit_json(&pb, &r, seconds);
-  if (o.output && write_params(o.output, &pb, &r, m.name))
-    return RC_EXIT_FAILURE;
-  if (r.outcome == RC_OPT_INFEASIBLE)
-    rc_error("optimize: no design in the ranges meets every limit");
-  else if (r.outcome == RC_GOAL_UNREACHABLE)
-    rc_error("optimize: %s = %g is not reached in the range; closest %.6g at %s = %.6g",
-             rc_quantity_name(pb.objective), target, r.objective, rc_opt_var_name(&pb.vars[0]),
-             r.x[0]);
-  else if (r.outcome == RC_OPT_MAXEVAL)
-    rc_error("optimize: not converged in %zu evaluations (--max-evals)", r.evaluations);
-  const int done = r.outcome == RC_OPT_OPTIMUM || r.outcome == RC_GOAL_REACHED;
-  return done ? RC_EXIT_OK : RC_EXIT_FAILURE;
+  return optimize_emit(&o, &m, &pb, &r, fmt, goal, target, seconds);
 }

@@ -138,17 +138,16 @@ static int write_out(const char *path, const rc_buf *b)
 
 static int cmd_merge(int argc, char **argv);
 
-int rc_cmd_sweep(int argc, char **argv)
+/* The options into *o and the grid's problem into *pb, its point count in *total:
+ * RC_CLI_CONTINUE, or the exit status (help, or a refusal after its message). */
+static int sweep_parse(int argc, char **argv, rc_cli_model *m, sweep_opts *o, rc_opt_problem *pb,
+                       size_t *total)
 {
-  if (argc > 1 && !strcmp(argv[1], "merge"))
-    return cmd_merge(argc - 1, argv + 1);
-  rc_cli_model m;
-  sweep_opts o;
-  memset(&o, 0, sizeof o);
-  o.n_shards = 1;
-  rc_cli_model_init(&m);
-  rc_cli_vary_init(&o.st, &m);
-  o.st.grid = 1;
+  memset(o, 0, sizeof *o);
+  o->n_shards = 1;
+  rc_cli_model_init(m);
+  rc_cli_vary_init(&o->st, m);
+  o->st.grid = 1;
   for (int i = 1; i < argc; ++i)
     if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
       fputs(sweep_usage, stdout);
@@ -156,59 +155,89 @@ int rc_cmd_sweep(int argc, char **argv)
       fputs(rc_cli_model_help, stdout);
       return RC_EXIT_OK;
     }
-  int status = rc_cli_parse_model(argc, argv, NULL, NULL, &m, sweep_option, &o);
+  int status = rc_cli_parse_model(argc, argv, NULL, NULL, m, sweep_option, o);
   if (status != RC_CLI_CONTINUE)
     return status;
-  rc_opt_problem pb;
-  if (rc_cli_vary_finish(&o.st, &pb))
+  if (rc_cli_vary_finish(&o->st, pb))
     return RC_EXIT_USAGE;
-  if (pb.n_limits) {
+  if (pb->n_limits) {
     rc_error("sweep: --subject-to is for optimize and plot carpet; sweep writes every response");
     return RC_EXIT_USAGE;
   }
-  const size_t total = o.st.points[0] * (pb.n_vars > 1 ? o.st.points[1] : 1);
-  if (total > 100000000) {
-    rc_error("sweep: %zu points: at most 10^8 a run (use --shard)", total);
+  *total = o->st.points[0] * (pb->n_vars > 1 ? o->st.points[1] : 1);
+  if (*total > 100000000) {
+    rc_error("sweep: %zu points: at most 10^8 a run (use --shard)", *total);
     return RC_EXIT_USAGE;
   }
-  double *grid[2] = {NULL, NULL};
-  rc_sweep sw = {.base = pb.base, .vars = pb.vars, .n_vars = pb.n_vars, .conds = pb.conds,
-                 .n_conds = pb.n_conds, .shard = o.shard, .n_shards = o.n_shards,
-                 .threads = o.threads};
-  for (size_t v = 0; v < pb.n_vars; ++v) {
-    sw.n[v] = o.st.points[v];
-    grid[v] = malloc(sw.n[v] * sizeof(double));
+  return RC_CLI_CONTINUE;
+}
+
+/* This shard's points at every condition into *out, the grid values into grid[]
+ * (both malloc'd, freed by the caller), with progress on a terminal. */
+static int sweep_run(const sweep_opts *o, const rc_opt_problem *pb, rc_sweep *sw,
+                     double *grid[2], double **out)
+{
+  *sw = (rc_sweep){.base = pb->base, .vars = pb->vars, .n_vars = pb->n_vars, .conds = pb->conds,
+                   .n_conds = pb->n_conds, .shard = o->shard, .n_shards = o->n_shards,
+                   .threads = o->threads};
+  for (size_t v = 0; v < pb->n_vars; ++v) {
+    sw->n[v] = o->st.points[v];
+    grid[v] = malloc(sw->n[v] * sizeof(double));
     if (grid[v])
-      rc_sweep_grid(pb.vars[v].lo, pb.vars[v].hi, sw.n[v], o.st.log_grid[v], grid[v]);
-    sw.values[v] = grid[v];
+      rc_sweep_grid(pb->vars[v].lo, pb->vars[v].hi, sw->n[v], o->st.log_grid[v], grid[v]);
+    sw->values[v] = grid[v];
   }
-  const size_t n_mine = rc_sweep_shard_points(&sw);
-  double *out = malloc((n_mine ? n_mine : 1) * pb.n_conds * RC_N_QUANTITIES * sizeof(double));
-  int rc = RC_EXIT_OK;
-  if (!out || !grid[0] || (pb.n_vars > 1 && !grid[1])) {
+  const size_t n_mine = rc_sweep_shard_points(sw);
+  *out = malloc((n_mine ? n_mine : 1) * pb->n_conds * RC_N_QUANTITIES * sizeof(double));
+  if (!*out || !grid[0] || (pb->n_vars > 1 && !grid[1])) {
     rc_error("sweep: out of memory");
-    rc = RC_EXIT_FAILURE;
+    return RC_EXIT_FAILURE;
   }
   rc_io_progress ps;
   rc_io_progress_begin(&ps, "ridecomfort sweep", "points");
-  sw.progress = rc_io_progress_fn;
-  sw.progress_ctx = &ps;
+  sw->progress = rc_io_progress_fn;
+  sw->progress_ctx = &ps;
   size_t failed = 0;
-  rc_status s = rc == RC_EXIT_OK ? rc_sweep_run(&sw, out, &failed) : RC_OK;
+  const rc_status st = rc_sweep_run(sw, *out, &failed);
   rc_io_progress_end(&ps);
-  if (s != RC_OK) {
-    rc_error("sweep: point %zu: %s", failed + 1, rc_strerror(s));
-    rc = RC_EXIT_FAILURE;
+  sw->progress = NULL, sw->progress_ctx = NULL;   /* ps ends here */
+  if (st != RC_OK) {
+    rc_error("sweep: point %zu: %s", failed + 1, rc_strerror(st));
+    return RC_EXIT_FAILURE;
   }
-  if (rc == RC_EXIT_OK) {
-    rc_buf b;
-    rc_buf_init(&b);
-    emit_table(&b, &sw, out);
-    if (o.n_shards > 1)
-      settings_line(&b, &o, &pb, total);
-    rc = write_out(o.output, &b);
-    rc_buf_free(&b);
-  }
+  return RC_EXIT_OK;
+}
+
+/* The table, and a shard's settings line, to stdout or the --output file. */
+static int sweep_emit(const sweep_opts *o, const rc_opt_problem *pb, const rc_sweep *sw,
+                      const double *out, size_t total)
+{
+  rc_buf b;
+  rc_buf_init(&b);
+  emit_table(&b, sw, out);
+  if (o->n_shards > 1)
+    settings_line(&b, o, pb, total);
+  const int rc = write_out(o->output, &b);
+  rc_buf_free(&b);
+  return rc;
+}
+
+int rc_cmd_sweep(int argc, char **argv)
+{
+  if (argc > 1 && !strcmp(argv[1], "merge"))
+    return cmd_merge(argc - 1, argv + 1);
+  rc_cli_model m;
+  sweep_opts o;
+  rc_opt_problem pb;
+  size_t total = 0;
+  int rc = sweep_parse(argc, argv, &m, &o, &pb, &total);
+  if (rc != RC_CLI_CONTINUE)
+    return rc;
+  double *grid[2] = {NULL, NULL}, *out = NULL;
+  rc_sweep sw;
+  rc = sweep_run(&o, &pb, &sw, grid, &out);
+  if (rc == RC_EXIT_OK)
+    rc = sweep_emit(&o, &pb, &sw, out, total);
   free(out);
   free(grid[0]);
   free(grid[1]);
