@@ -441,110 +441,142 @@ static void speed_table(rc_doc *doc, const double *speeds, size_t n, rc_buf *row
 
 /* One response across the speeds: a table of t ranked by the largest |t|, then in
  * words which factors matter at every speed, at some, and which way they act. */
-static int emit_findings(report_ctx *r, size_t k)
-{
-  rc_fig_study *st = r->st;
-  const double *speeds = r->speeds;
-  const size_t n = r->n;
-  const double range = r->e->o->m.range;
-  const rc_design *d = st[0].d;
-  size_t nc = d->n_cols;
-  double t[REPORT_MAX_SPEEDS][RC_DOE_MAX_COLS], b[REPORT_MAX_SPEEDS][RC_DOE_MAX_COLS];
+/* One response's analysis at each speed, as the findings read it. */
+typedef struct {
+  double t[REPORT_MAX_SPEEDS][RC_DOE_MAX_COLS];   /* standardized effects */
+  double b[REPORT_MAX_SPEEDS][RC_DOE_MAX_COLS];   /* coefficients: level 0 to +1 */
   int sig[REPORT_MAX_SPEEDS][RC_DOE_MAX_COLS];
   double tcrit[REPORT_MAX_SPEEDS];
-  char summary[REPORT_MAX_SPEEDS][1024];
-  const char *unit = rc_output_units[rc_response_outputs[k]];
-  for (size_t v = 0; v < n; ++v) {
-    if (rc_fig_study_fit(&st[v], k) != RC_OK)
+  char summary[REPORT_MAX_SPEEDS][1024];          /* rc_doe_summary's sentence */
+  size_t order[RC_DOE_MAX_COLS];                  /* factors by the largest |t| at any speed */
+  const char *unit;
+} findings;
+
+/* Fit response k at every speed into *f and rank its factors. */
+static int findings_fit(report_ctx *r, size_t k, findings *f)
+{
+  const size_t nc = r->st[0].d->n_cols;
+  f->unit = rc_output_units[rc_response_outputs[k]];
+  for (size_t v = 0; v < r->n; ++v) {
+    rc_fig_study *st = &r->st[v];
+    if (rc_fig_study_fit(st, k) != RC_OK)
       return rc_error("report: the analysis failed"), RC_EXIT_FAILURE;
-    tcrit[v] = st[v].fit->t_crit;
+    f->tcrit[v] = st->fit->t_crit;
     for (size_t c = 0; c < nc; ++c) {
-      int j = rc_doe_fit_find(st[v].fit, (uint64_t)1 << c);
-      t[v][c] = j >= 0 ? st[v].fit->terms[j].t : NAN;
-      b[v][c] = j >= 0 ? st[v].fit->terms[j].coef : NAN;
-      sig[v][c] = j >= 0 && st[v].fit->terms[j].significant;
+      const int j = rc_doe_fit_find(st->fit, (uint64_t)1 << c);
+      f->t[v][c] = j >= 0 ? st->fit->terms[j].t : NAN;
+      f->b[v][c] = j >= 0 ? st->fit->terms[j].coef : NAN;
+      f->sig[v][c] = j >= 0 && st->fit->terms[j].significant;
     }
-    rc_doe_summary(st[v].fit, st[v].d, rc_response_names[k], speeds[v], range, unit,
-                   summary[v], sizeof summary[v]);
+    rc_doe_summary(st->fit, st->d, rc_response_names[k], r->speeds[v], r->e->o->m.range, f->unit,
+                   f->summary[v], sizeof f->summary[v]);
   }
-  size_t order[RC_DOE_MAX_COLS];
   double key[RC_DOE_MAX_COLS];
   for (size_t c = 0; c < nc; ++c) {
-    order[c] = c;
+    f->order[c] = c;
     key[c] = 0;
-    for (size_t v = 0; v < n; ++v)
-      key[c] = fmax(key[c], isnan(t[v][c]) ? 0 : fabs(t[v][c]));
+    for (size_t v = 0; v < r->n; ++v)
+      key[c] = fmax(key[c], isnan(f->t[v][c]) ? 0 : fabs(f->t[v][c]));
   }
-  for (size_t i = 1; i < nc; ++i)
-    for (size_t j = i; j > 0 && key[order[j]] > key[order[j - 1]]; --j) {
-      size_t tmp = order[j];
-      order[j] = order[j - 1];
-      order[j - 1] = tmp;
+  for (size_t i = 1; i < nc; ++i)   /* insertion sort: stable, ties keep design order */
+    for (size_t j = i; j > 0 && key[f->order[j]] > key[f->order[j - 1]]; --j) {
+      const size_t tmp = f->order[j];
+      f->order[j] = f->order[j - 1];
+      f->order[j - 1] = tmp;
     }
+  return RC_EXIT_OK;
+}
 
+/* The table of t by rank, one column a speed, bold where significant, t crit last. */
+static void findings_table(report_ctx *r, const findings *f, rc_buf *row)
+{
+  const rc_design *d = r->st[0].d;
+  speed_table(r->doc, r->speeds, r->n, row, "rl", "rank\tfactor", 'r', "t @ ");
+  for (size_t i = 0; i < d->n_cols; ++i) {
+    const size_t c = f->order[i];
+    row->length = 0;
+    rc_buf_printf(row, "%zu\t%s", i + 1, d->name[c]);
+    for (size_t v = 0; v < r->n; ++v)
+      rc_buf_printf(row, f->sig[v][c] ? "\t**%+.2f**" : "\t%+.2f", f->t[v][c]);
+    rc_doc_row(r->doc, "%s", row->data);
+  }
+  row->length = 0;
+  rc_buf_puts(row, "\tt crit");
+  for (size_t v = 0; v < r->n; ++v)
+    rc_buf_printf(row, "\t%.3f", f->tcrit[v]);
+  rc_doc_row(r->doc, "%s", row->data);
+}
+
+/* In words: the factors significant at every speed (and which way they act), at some
+ * speeds only (which), and never. */
+static void findings_words(report_ctx *r, findings *f, rc_buf *row)
+{
+  static const char *const group[3] = {"Significant at every speed",
+                                       "Significant at some speeds only", "Never significant"};
+  const rc_design *d = r->st[0].d;
+  const size_t n = r->n;
+  for (int g = 0; g < 3; ++g) {
+    size_t listed = 0;
+    row->length = 0;
+    rc_buf_printf(row, "%s: ", group[g]);
+    for (size_t i = 0; i < d->n_cols; ++i) {
+      const size_t c = f->order[i];
+      size_t count = 0;
+      for (size_t v = 0; v < n; ++v)
+        count += (size_t)f->sig[v][c];
+      const int in = g == 0 ? count == n : g == 1 ? count > 0 && count < n : count == 0;
+      if (!in)
+        continue;
+      rc_buf_printf(row, "%s%s", listed++ ? ", " : "", d->name[c]);
+      if (g == 0)
+        md_direction(row, f->b, n, c, r->e->o->m.range, f->unit);
+      if (g == 1)
+        md_speeds(row, f->sig, r->speeds, n, c);
+    }
+    rc_buf_puts(row, listed ? "." : "none.");
+    rc_doc_item(r->doc, "%s", row->data);
+  }
+}
+
+/* Each speed's summary sentence and, for seat and rail, its Pareto and main-effects
+ * figures. */
+static void findings_speeds(report_ctx *r, size_t k, const findings *f)
+{
+  for (size_t v = 0; v < r->n; ++v) {
+    const double speed = r->speeds[v];
+    rc_doc_heading(r->doc, 3, "%s at %g km/h", rc_response_words[k], speed);
+    rc_doc_para(r->doc, "%s", f->summary[v]);
+    if (k >= 2)
+      continue;
+    char file[64], caption[1024];
+    snprintf(file, sizeof file, "pareto-%s-%gkmh.png", rc_response_names[k], speed);
+    snprintf(caption, sizeof caption, "Pareto chart of the standardized effects on the %s a_w "
+             "at %g km/h, %s: the reference line is t crit at alpha 0.05", rc_response_words[k],
+             speed, r->vehicle);
+    rc_doc_figure(r->doc, file, caption, r->prov_line);
+    snprintf(file, sizeof file, "effects-%s-%gkmh.png", rc_response_names[k], speed);
+    snprintf(caption, sizeof caption, "Main effects on the %s a_w at %g km/h, %s: the mean "
+             "response at each level of each factor", rc_response_words[k], speed, r->vehicle);
+    rc_doc_figure(r->doc, file, caption, r->prov_line);
+  }
+}
+
+static int emit_findings(report_ctx *r, size_t k)
+{
+  findings f;
+  if (findings_fit(r, k, &f) != RC_EXIT_OK)
+    return RC_EXIT_FAILURE;
   rc_doc_heading(r->doc, 2, "%s%s", rc_response_words[k],
                  k < 2 ? " (weighted r.m.s.)" : " (unweighted r.m.s.)");
   rc_doc_para(r->doc, "Standardized effects t, ranked by the largest |t| at any speed; "
               "**bold** is significant.");
   rc_buf row;
   rc_buf_init(&row);
-  speed_table(r->doc, speeds, n, &row, "rl", "rank\tfactor", 'r', "t @ ");
-  for (size_t i = 0; i < nc; ++i) {
-    size_t c = order[i];
-    row.length = 0;
-    rc_buf_printf(&row, "%zu\t%s", i + 1, d->name[c]);
-    for (size_t v = 0; v < n; ++v)
-      rc_buf_printf(&row, sig[v][c] ? "\t**%+.2f**" : "\t%+.2f", t[v][c]);
-    rc_doc_row(r->doc, "%s", row.data);
-  }
-  row.length = 0;
-  rc_buf_puts(&row, "\tt crit");
-  for (size_t v = 0; v < n; ++v)
-    rc_buf_printf(&row, "\t%.3f", tcrit[v]);
-  rc_doc_row(r->doc, "%s", row.data);
-
-  /* in words */
-  const char *group[3] = {"Significant at every speed", "Significant at some speeds only",
-                          "Never significant"};
-  for (int g = 0; g < 3; ++g) {
-    size_t listed = 0;
-    row.length = 0;
-    rc_buf_printf(&row, "%s: ", group[g]);
-    for (size_t i = 0; i < nc; ++i) {
-      size_t c = order[i], count = 0;
-      for (size_t v = 0; v < n; ++v)
-        count += (size_t)sig[v][c];
-      int in = g == 0 ? count == n : g == 1 ? count > 0 && count < n : count == 0;
-      if (!in)
-        continue;
-      rc_buf_printf(&row, "%s%s", listed++ ? ", " : "", d->name[c]);
-      if (g == 0)
-        md_direction(&row, b, n, c, range, unit);
-      if (g == 1)
-        md_speeds(&row, sig, speeds, n, c);
-    }
-    rc_buf_puts(&row, listed ? "." : "none.");
-    rc_doc_item(r->doc, "%s", row.data);
-  }
-  int failed = row.failed;
+  findings_table(r, &f, &row);
+  findings_words(r, &f, &row);
+  const int failed = row.failed;
   rc_buf_free(&row);
-  for (size_t v = 0; v < n; ++v) {
-    rc_doc_heading(r->doc, 3, "%s at %g km/h", rc_response_words[k], speeds[v]);
-    rc_doc_para(r->doc, "%s", summary[v]);
-    if (k >= 2)
-      continue;
-    char file[64], caption[1024];
-    snprintf(file, sizeof file, "pareto-%s-%gkmh.png", rc_response_names[k], speeds[v]);
-    snprintf(caption, sizeof caption, "Pareto chart of the standardized effects on the %s a_w "
-             "at %g km/h, %s: the reference line is t crit at alpha 0.05", rc_response_words[k],
-             speeds[v], r->vehicle);
-    rc_doc_figure(r->doc, file, caption, r->prov_line);
-    snprintf(file, sizeof file, "effects-%s-%gkmh.png", rc_response_names[k], speeds[v]);
-    snprintf(caption, sizeof caption, "Main effects on the %s a_w at %g km/h, %s: the mean "
-             "response at each level of each factor", rc_response_words[k], speeds[v],
-             r->vehicle);
-    rc_doc_figure(r->doc, file, caption, r->prov_line);
-  }
+  findings_speeds(r, k, &f);
   return failed ? RC_EXIT_FAILURE : RC_EXIT_OK;
 }
 
