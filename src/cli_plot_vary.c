@@ -224,6 +224,113 @@ static int read_design(const char *path, const rc_params *base, rc_params *p)
 
 /* --------------------------------------------------------------- carpet */
 
+/* A carpet's grid: the variables' values, the response combined over the conditions
+ * at each point (x fastest), and the points where a limit breaks. */
+typedef struct {
+  size_t nx, ny;
+  double *x, *y, *z, *out;   /* out: every quantity at every point and condition */
+  unsigned char *broken;
+  size_t n_broken;
+} carpet_grid;
+
+static void carpet_grid_free(carpet_grid *g)
+{
+  free(g->x), free(g->y), free(g->z), free(g->out), free(g->broken);
+}
+
+/* Sweep the grid and combine response q (rc_opt_combine) at each point; mark where
+ * any limit breaks at any condition. */
+static int carpet_compute(const plot_vary_opts *o, const rc_opt_problem *pb, size_t q,
+                          carpet_grid *g)
+{
+  const size_t np = g->nx * g->ny;
+  g->x = malloc(g->nx * sizeof *g->x), g->y = malloc(g->ny * sizeof *g->y);
+  g->z = malloc(np * sizeof *g->z);
+  g->out = malloc(np * pb->n_conds * RC_N_QUANTITIES * sizeof *g->out);
+  g->broken = calloc(np, 1);
+  if (!g->x || !g->y || !g->z || !g->out || !g->broken) {
+    rc_error("plot carpet: out of memory");
+    return RC_EXIT_FAILURE;
+  }
+  rc_sweep_grid(pb->vars[0].lo, pb->vars[0].hi, g->nx, o->st.log_grid[0], g->x);
+  rc_sweep_grid(pb->vars[1].lo, pb->vars[1].hi, g->ny, o->st.log_grid[1], g->y);
+  rc_sweep sw = {.base = pb->base, .vars = pb->vars, .n_vars = 2, .values = {g->x, g->y},
+                 .n = {g->nx, g->ny}, .conds = pb->conds, .n_conds = pb->n_conds, .n_shards = 1};
+  size_t failed = 0;
+  const rc_status st = rc_sweep_run(&sw, g->out, &failed);
+  if (st != RC_OK) {
+    rc_error("plot carpet: point %zu: %s", failed + 1, rc_strerror(st));
+    return RC_EXIT_FAILURE;
+  }
+  g->n_broken = 0;
+  for (size_t p = 0; p < np; ++p) {
+    const double *row = g->out + p * pb->n_conds * RC_N_QUANTITIES;
+    g->z[p] = rc_opt_combine(pb, row, q);
+    for (size_t j = 0; j < pb->n_limits; ++j)
+      for (size_t k = 0; k < pb->n_conds; ++k) {
+        const rc_opt_limit *l = &pb->limits[j];
+        const double v = row[k * RC_N_QUANTITIES + l->quantity];
+        g->broken[p] |= l->upper ? v > l->limit : v < l->limit;
+      }
+    g->n_broken += g->broken[p];
+  }
+  return RC_EXIT_OK;
+}
+
+/* The map of the grid, and its hatching's legend: "broken: rail <= 0.4". */
+static void carpet_map(figure *f, const plot_vary_opts *o, const rc_opt_problem *pb,
+                       const carpet_grid *g)
+{
+  f->map = (rc_plot_map){g->x, g->y, g->nx, g->ny, o->st.log_grid[0], o->st.log_grid[1], g->z,
+                         g->broken, f->legend[3], 10, f->zlabel};
+  f->panel.map = &f->map;
+  size_t n = (size_t)snprintf(f->legend[3], sizeof f->legend[3],
+                              g->n_broken ? "broken:" : "no limit broken:");
+  for (size_t j = 0; j < pb->n_limits && n < sizeof f->legend[3]; ++j) {
+    char name[64];
+    plain_markup(name, sizeof name, rc_quantity_name(pb->limits[j].quantity));
+    n += (size_t)snprintf(f->legend[3] + n, sizeof f->legend[3] - n, " %s %s %g", name,
+                          pb->limits[j].upper ? "≤" : "≥", pb->limits[j].limit);
+  }
+  if (!pb->n_limits)
+    f->map.broken = NULL, f->map.broken_title = "no limit given";
+}
+
+/* Labels, title, axes over the grid's extent, and the current design (and --optimum)
+ * marked. */
+static void carpet_frame(figure *f, const plot_vary_opts *o, const rc_cli_model *m,
+                         const rc_opt_problem *pb, size_t q, const carpet_grid *g,
+                         const rc_params *opt)
+{
+  quantity_label(f->zlabel, sizeof f->zlabel, q, pb);
+  axis_label(f->xlabel, sizeof f->xlabel, &pb->vars[0]);
+  axis_label(f->ylabel, sizeof f->ylabel, &pb->vars[1]);
+  char conds[512], name[64], vehicle[2 * RC_FIG_PROVENANCE_SIZE];
+  rc_cli_vary_conditions_text(&o->st, pb, conds, sizeof conds);
+  plain_markup(name, sizeof name, rc_quantity_name(q));
+  vehicle_markup(vehicle, sizeof vehicle, m);
+  snprintf(f->title, sizeof f->title, "%s over a %zu x %zu grid\n%s, %s", name, g->nx, g->ny,
+           vehicle, conds);
+  f->panel.title = f->title;
+  f->panel.xlabel = f->xlabel;
+  f->panel.ylabel = f->ylabel;
+  f->panel.logx = o->st.log_grid[0];
+  f->panel.logy = o->st.log_grid[1];
+  f->panel.key = RC_PLOT_KEY_ABOVE;   /* a carpet fills its frame: no corner is free */
+  const double *x = g->x, *y = g->y;
+  if (o->st.log_grid[0])
+    f->panel.xtics = log_tics(f, 0, x[0], x[g->nx - 1]);
+  if (o->st.log_grid[1])
+    f->panel.ytics = log_tics(f, 1, y[0], y[g->ny - 1]);
+  f->panel.xmin = x[0], f->panel.xmax = x[g->nx - 1];
+  f->panel.ymin = y[0], f->panel.ymax = y[g->ny - 1];
+  mark(f, rc_opt_var_value(&pb->vars[0], &m->params), rc_opt_var_value(&pb->vars[1], &m->params),
+       RC_PLOT_BLACK, "current design");
+  if (opt)
+    mark(f, rc_opt_var_value(&pb->vars[0], opt), rc_opt_var_value(&pb->vars[1], opt),
+         RC_PLOT_VERMILLION, "optimum (--optimum)");
+}
+
 static int carpet(plot_vary_opts *o, rc_cli_model *m, const rc_opt_problem *pb)
 {
   size_t q;
@@ -236,87 +343,23 @@ static int carpet(plot_vary_opts *o, rc_cli_model *m, const rc_opt_problem *pb)
   rc_params opt;
   if (o->optimum && read_design(o->optimum, &m->base, &opt))
     return RC_EXIT_USAGE;
-  const size_t nx = o->st.points[0], ny = o->st.points[1], np = nx * ny;
-  if (np > 1000000) {
-    rc_error("plot carpet: %zu points: at most 10^6", np);
+  carpet_grid g = {.nx = o->st.points[0], .ny = o->st.points[1]};
+  if (g.nx * g.ny > 1000000) {
+    rc_error("plot carpet: %zu points: at most 10^6", g.nx * g.ny);
     return RC_EXIT_USAGE;
   }
   figure *f = calloc(1, sizeof *f);
-  double *x = malloc(nx * sizeof *x), *y = malloc(ny * sizeof *y), *z = malloc(np * sizeof *z);
-  double *out = malloc(np * pb->n_conds * RC_N_QUANTITIES * sizeof *out);
-  unsigned char *broken = calloc(np, 1);
-  int rc = f && x && y && z && out && broken ? RC_EXIT_OK : RC_EXIT_FAILURE;
-  if (rc != RC_EXIT_OK)
+  int rc = f ? carpet_compute(o, pb, q, &g) : RC_EXIT_FAILURE;
+  if (!f)
     rc_error("plot carpet: out of memory");
   if (rc == RC_EXIT_OK) {
-    rc_sweep_grid(pb->vars[0].lo, pb->vars[0].hi, nx, o->st.log_grid[0], x);
-    rc_sweep_grid(pb->vars[1].lo, pb->vars[1].hi, ny, o->st.log_grid[1], y);
-    rc_sweep sw = {.base = pb->base, .vars = pb->vars, .n_vars = 2, .values = {x, y},
-                   .n = {nx, ny}, .conds = pb->conds, .n_conds = pb->n_conds, .n_shards = 1};
-    size_t failed = 0;
-    const rc_status s = rc_sweep_run(&sw, out, &failed);
-    if (s != RC_OK) {
-      rc_error("plot carpet: point %zu: %s", failed + 1, rc_strerror(s));
-      rc = RC_EXIT_FAILURE;
-    }
-  }
-  if (rc == RC_EXIT_OK) {
-    size_t n_broken = 0;
-    for (size_t p = 0; p < np; ++p) {
-      const double *row = out + p * pb->n_conds * RC_N_QUANTITIES;
-      z[p] = rc_opt_combine(pb, row, q);
-      for (size_t j = 0; j < pb->n_limits; ++j)
-        for (size_t k = 0; k < pb->n_conds; ++k) {
-          const rc_opt_limit *l = &pb->limits[j];
-          const double v = row[k * RC_N_QUANTITIES + l->quantity];
-          broken[p] |= l->upper ? v > l->limit : v < l->limit;
-        }
-      n_broken += broken[p];
-    }
     figure_init(f, o);
-    f->map = (rc_plot_map){x, y, nx, ny, o->st.log_grid[0], o->st.log_grid[1], z, broken,
-                           f->legend[3], 10, f->zlabel};
-    f->panel.map = &f->map;
-    size_t n = 0;
-    n += (size_t)snprintf(f->legend[3], sizeof f->legend[3], n_broken ? "broken:" : "no limit broken:");
-    for (size_t j = 0; j < pb->n_limits && n < sizeof f->legend[3]; ++j) {
-      char name[64];
-      plain_markup(name, sizeof name, rc_quantity_name(pb->limits[j].quantity));
-      n += (size_t)snprintf(f->legend[3] + n, sizeof f->legend[3] - n, " %s %s %g", name,
-                            pb->limits[j].upper ? "≤" : "≥", pb->limits[j].limit);
-    }
-    if (!pb->n_limits)
-      f->map.broken = NULL, f->map.broken_title = "no limit given";
-    quantity_label(f->zlabel, sizeof f->zlabel, q, pb);
-    axis_label(f->xlabel, sizeof f->xlabel, &pb->vars[0]);
-    axis_label(f->ylabel, sizeof f->ylabel, &pb->vars[1]);
-    char conds[512], name[64];
-    rc_cli_vary_conditions_text(&o->st, pb, conds, sizeof conds);
-    plain_markup(name, sizeof name, rc_quantity_name(q));
-    char vehicle[2 * RC_FIG_PROVENANCE_SIZE];
-    vehicle_markup(vehicle, sizeof vehicle, m);
-    snprintf(f->title, sizeof f->title, "%s over a %zu x %zu grid\n%s, %s", name, nx, ny, vehicle,
-             conds);
-    f->panel.title = f->title;
-    f->panel.xlabel = f->xlabel;
-    f->panel.ylabel = f->ylabel;
-    f->panel.logx = o->st.log_grid[0];
-    f->panel.logy = o->st.log_grid[1];
-    f->panel.key = RC_PLOT_KEY_ABOVE;   /* a carpet fills its frame: no corner is free */
-    if (o->st.log_grid[0])
-      f->panel.xtics = log_tics(f, 0, x[0], x[nx - 1]);
-    if (o->st.log_grid[1])
-      f->panel.ytics = log_tics(f, 1, y[0], y[ny - 1]);
-    f->panel.xmin = x[0], f->panel.xmax = x[nx - 1];
-    f->panel.ymin = y[0], f->panel.ymax = y[ny - 1];
-    mark(f, rc_opt_var_value(&pb->vars[0], &m->params), rc_opt_var_value(&pb->vars[1], &m->params),
-         RC_PLOT_BLACK, "current design");
-    if (o->optimum)
-      mark(f, rc_opt_var_value(&pb->vars[0], &opt), rc_opt_var_value(&pb->vars[1], &opt),
-           RC_PLOT_VERMILLION, "optimum (--optimum)");
+    carpet_map(f, o, pb, &g);
+    carpet_frame(f, o, m, pb, q, &g, o->optimum ? &opt : NULL);
     rc = draw(f, o, m);
   }
-  free(f), free(x), free(y), free(z), free(out), free(broken);
+  carpet_grid_free(&g);
+  free(f);
   return rc;
 }
 
