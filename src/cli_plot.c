@@ -310,102 +310,111 @@ static int plot_finish_args(rc_fig_opts *o)
   return st;
 }
 
+static void plot_help(void)
+{
+  fputs(plot_usage, stdout);
+  print_kinds(stdout);
+  fputs(plot_options_help, stdout);
+  print_response_help(stdout);
+  printf(plot_table_help, RC_FIG_VEHICLE_CHARS);
+  fputs(rc_cli_model_help, stdout);
+}
+
+/* The first word that is not an option: the plot kind, from rc_fig_kinds. */
+static int plot_kind_arg(rc_fig_opts *o, const char *word)
+{
+  for (int k = 0; k < RC_FIG_N_KINDS; ++k)
+    if (!strcmp(word, rc_fig_kinds[k].name))
+      o->kind = k;
+  if (o->kind == RC_FIG_BREAKDOWN)
+    o->m.max_speeds = RC_MAX_SPEEDS;   /* a bar a speed */
+  if (o->kind < 0) {
+    char list[256];
+    rc_error("plot: '%s' is not a plot kind (%s)", word, kind_list(list, sizeof list, ", ", 0));
+    return -1;
+  }
+  return 0;
+}
+
+/* The options of plot's own kinds at argv[*i]: 1 taken, 0 not one of them, -1 bad
+ * (after a message). */
+static int plot_kind_option(rc_fig_opts *o, int argc, char **argv, int *i)
+{
+  int bad = 0;
+  const char *v;
+  const struct {
+    const char *name;
+    int *flag;
+  } flags[] = {{"--baseline", &o->has_baseline},
+               {"--in-phase", &o->in_phase},
+               {"--long-names", &o->long_names},
+               {"--breakdown", &o->breakdown}};
+  for (size_t k = 0; k < sizeof flags / sizeof flags[0]; ++k)
+    if (!strcmp(argv[*i], flags[k].name)) {
+      *flags[k].flag = 1;
+      return 1;
+    }
+  if ((v = rc_cli_value("--measure", argc, argv, i, &bad))) {
+    if (strcmp(v, "effect") && strcmp(v, "st")) {
+      rc_error("--measure: '%s' is not effect or st", v);
+      return -1;
+    }
+    o->map_st = !strcmp(v, "st");
+    return 1;
+  }
+  if (!bad && (v = rc_cli_value("--bands", argc, argv, i, &bad)))
+    return o->bands_text = v, 1;
+  if (!bad && (v = rc_cli_value("--response", argc, argv, i, &bad)))
+    return o->response_name = v, 1;   /* checked once --table is known */
+  if (!bad && (v = rc_cli_value("--table", argc, argv, i, &bad)))
+    return o->table = v, 1;
+  if (!bad && (v = rc_cli_value("--speeds", argc, argv, i, &bad)))
+    return parse_speed_range(v, &o->v_lo, &o->v_hi) ? -1 : 1;
+  return bad ? -1 : 0;
+}
+
+/* A design option: taken, and the first one's name kept for the messages. */
+static int plot_design_option(rc_fig_opts *o, int argc, char **argv, int *i)
+{
+  const char *arg = argv[*i];
+  const int r = rc_cli_design_option(&o->design, argc, argv, i);
+  if (r > 0 && !o->design_arg) {
+    snprintf(o->design_word, sizeof o->design_word, "%.*s", (int)strcspn(arg, "="), arg);
+    o->design_arg = o->design_word;
+  }
+  return r;
+}
+
 static int parse_plot_args(rc_fig_opts *o, int argc, char **argv)
 {
   o->kind = -1;
   for (int i = 1; i < argc; ++i) {
-    int bad = 0;
-    const char *v;
     const char *arg = argv[i];
-    if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-      fputs(plot_usage, stdout);
-      print_kinds(stdout);
-      fputs(plot_options_help, stdout);
-      print_response_help(stdout);
-      printf(plot_table_help, RC_FIG_VEHICLE_CHARS);
-      fputs(rc_cli_model_help, stdout);
+    if (!strcmp(arg, "-h") || !strcmp(arg, "--help")) {
+      plot_help();
       return -2;
     }
-    if (argv[i][0] != '-' && o->kind < 0) {
-      for (int k = 0; k < RC_FIG_N_KINDS; ++k)
-        if (!strcmp(argv[i], rc_fig_kinds[k].name))
-          o->kind = k;
-      if (o->kind == RC_FIG_BREAKDOWN)
-        o->m.max_speeds = RC_MAX_SPEEDS;   /* a bar a speed */
-      if (o->kind < 0) {
-        char list[256];
-        rc_error("plot: '%s' is not a plot kind (%s)", argv[i],
-                 kind_list(list, sizeof list, ", ", 0));
+    if (arg[0] != '-' && o->kind < 0) {
+      if (plot_kind_arg(o, arg))
         return RC_EXIT_USAGE;
-      }
       continue;
     }
     int r = psd_output_option(o, argc, argv, &i);
+    if (r == 0) {
+      r = rc_fig_common_option(o, argc, argv, &i);
+      if (r > 0)
+        note_common(o, arg);
+    }
+    if (r == 0)
+      r = plot_design_option(o, argc, argv, &i);
+    if (r == 0)
+      r = plot_kind_option(o, argc, argv, &i);
     if (r < 0)
       return RC_EXIT_USAGE;
-    if (r > 0)
-      continue;
-    r = rc_fig_common_option(o, argc, argv, &i);
-    if (r < 0)
+    if (r == 0) {
+      rc_error("plot: unknown option '%s'; see 'ridecomfort plot --help'", arg);
       return RC_EXIT_USAGE;
-    if (r > 0) {
-      note_common(o, arg);
-      continue;
     }
-    if ((r = rc_cli_design_option(&o->design, argc, argv, &i)) < 0)
-      return RC_EXIT_USAGE;
-    if (r > 0) {
-      if (!o->design_arg) {
-        snprintf(o->design_word, sizeof o->design_word, "%.*s", (int)strcspn(arg, "="), arg);
-        o->design_arg = o->design_word;
-      }
-      continue;
-    }
-    if (!strcmp(argv[i], "--baseline")) {
-      o->has_baseline = 1;
-      continue;
-    }
-    if (!strcmp(argv[i], "--in-phase")) {
-      o->in_phase = 1;
-      continue;
-    }
-    if (!strcmp(argv[i], "--long-names")) {
-      o->long_names = 1;
-      continue;
-    }
-    if ((v = rc_cli_value("--measure", argc, argv, &i, &bad))) {
-      if (strcmp(v, "effect") && strcmp(v, "st")) {
-        rc_error("--measure: '%s' is not effect or st", v);
-        return RC_EXIT_USAGE;
-      }
-      o->map_st = !strcmp(v, "st");
-      continue;
-    }
-    if (!strcmp(argv[i], "--breakdown")) {
-      o->breakdown = 1;
-      continue;
-    }
-    if ((v = rc_cli_value("--bands", argc, argv, &i, &bad))) {
-      o->bands_text = v;
-      continue;
-    }
-    if ((v = rc_cli_value("--response", argc, argv, &i, &bad))) {
-      o->response_name = v;   /* checked once --table is known */
-      continue;
-    }
-    if (!bad && (v = rc_cli_value("--table", argc, argv, &i, &bad))) {
-      o->table = v;
-      continue;
-    }
-    if (!bad && (v = rc_cli_value("--speeds", argc, argv, &i, &bad))) {
-      if (parse_speed_range(v, &o->v_lo, &o->v_hi))
-        return RC_EXIT_USAGE;
-      continue;
-    }
-    if (bad)
-      return RC_EXIT_USAGE;
-    rc_error("plot: unknown option '%s'; see 'ridecomfort plot --help'", argv[i]);
-    return RC_EXIT_USAGE;
   }
   return plot_finish_args(o);
 }
