@@ -30,7 +30,8 @@ static void roff(const char *s)
       putchar(*s);
 }
 
-int main(void)
+/* NAME, DESCRIPTION, CONVENTIONS and the head of PARAMETERS. */
+static void page_head(void)
 {
   puts(".\\\" Generated from src/param_table.h by src/gen-params-man; do not edit.\n"
        ".TH RIDECOMFORT-PARAMS 5 2026-12-13 \"ridecomfort " PACKAGE_VERSION "\" \"File Formats\"\n"
@@ -68,6 +69,11 @@ int main(void)
        "Each entry gives the name, the unit, the bound, the value of the built-in default\n"
        "vehicle (a mid-size SUV, also shipped as\n.IR vehicles/suv.params\n"
        "in the data directory), and the DOE factor group that scales it, if any.");
+}
+
+/* An entry a parameter, from the table: unit, bound, default, factor, ranges. */
+static void page_params(void)
+{
   for (size_t i = 0; i < RC_N_PARAMS; ++i) {
     const rc_param_info *p = &rc_param_table[i];
     printf(".TP\n.BR %s \" (", p->name);
@@ -81,6 +87,11 @@ int main(void)
     printf(". Allowed %g to %g (refused outside); typical for road vehicles %g to %g\n"
            "(a warning outside).\n", r->hard_min, r->hard_max, r->typical_min, r->typical_max);
   }
+}
+
+/* VEHICLE NAME: the `name =` line. */
+static void page_name(void)
+{
   printf(".SH VEHICLE NAME\n"
        "A file may name its vehicle, for figure titles and the report:\n"
        ".RS\n.B name = Compact hatchback, soft seat\n.RE\n"
@@ -101,6 +112,11 @@ int main(void)
        "characters. Without a name, figures name the vehicle by its file's base name.\n"
        ".B ridecomfort params \\-\\-dump\nand\n.B optimize \\-o\nwrite the name back, quoted\n"
        "when it needs quotes.\n", RC_NAME_MAX);
+}
+
+/* LIMITS: the working-space and road-holding limits, from their table. */
+static void page_limits(void)
+{
   puts(".SH LIMITS\n"
        "A parameter file may also state the working-space and road-holding limits the\n"
        "program checks its 3-sigma values against (issue 11);\n.B \\-\\-set\ntakes them too.\n"
@@ -122,6 +138,11 @@ int main(void)
     roff(l->description);
     puts(".");
   }
+}
+
+/* MEASURED DATA FILES: the rig data of calibrate and fourposter. */
+static void page_data_files(void)
+{
   puts(".SH MEASURED DATA FILES\n"
        "The rig data that\n.B ridecomfort calibrate\nreads, and that\n"
        ".B ridecomfort fourposter\nwrites, are CSV in the C locale (1.5e\\-3, never 1,5).\n"
@@ -142,10 +163,25 @@ int main(void)
        "fields, a field that is not a number, or too short a record is reported as\n"
        ".B ridecomfort: FILE:LINE: message\nwith exit status 2.\n"
        ".PP\n.EX\ntime,input,mount_4\n0,0,0\n0.01,3.20624368e\\-05,7.72051955e\\-03\n\\&...\n.EE");
+}
+
+/* EXAMPLE and SEE ALSO. */
+static void page_example(void)
+{
   puts(".SH EXAMPLE\n"
        "A softer seat and a stiffer rear suspension:\n"
        ".PP\n.EX\n# soft-seat.params\nk_d  = 30000   # N/m\nk_s2 = 46000\nk_s4 = 46000\n.EE\n"
        ".PP\n.EX\nridecomfort eval \\-p soft\\-seat.params \\-\\-speed 90\n.EE\n"
        ".SH SEE ALSO\n.BR ridecomfort (1)");
+}
+
+int main(void)
+{
+  page_head();
+  page_params();
+  page_name();
+  page_limits();
+  page_data_files();
+  page_example();
   return 0;
 }
