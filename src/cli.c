@@ -315,12 +315,12 @@ static int opt_level(rc_cli_model *m, const char *v)
   return rc_cli_push(m->levels, &m->n_levels, RC_MAX_SETS, "--level", v);
 }
 
-int rc_cli_gd0_refused(const char *option, const char *text, double gd0)
+int rc_cli_gd0_refused(const char *option, const char *what, double gd0)
 {
   if (gd0 >= RC_GD0_MIN && gd0 <= RC_GD0_MAX)
     return 0;
-  rc_error("%s: '%s' is outside the roughness the model takes, %g to %g m^3 per cycle/m "
-           "(ISO 8608 class A's mean is 1.6e-05, class H's 0.262)", option, text, RC_GD0_MIN,
+  rc_error("%s: %s is outside the roughness the model takes, %g to %g m^3 per cycle/m "
+           "(ISO 8608 class A's mean is 1.6e-05, class H's 0.262)", option, what, RC_GD0_MIN,
            RC_GD0_MAX);
   return -1;
 }
@@ -334,7 +334,9 @@ static int opt_gd0(rc_cli_model *m, const char *v)
   m->gd0_given = 1;
   if (parse_positive("--gd0", v, &m->cond.gd0))
     return -1;
-  if (rc_cli_gd0_refused("--gd0", v, m->cond.gd0))
+  char what[80];
+  snprintf(what, sizeof what, "'%.64s'", v);
+  if (rc_cli_gd0_refused("--gd0", what, m->cond.gd0))
     return -1;
   const char c = rc_road_class_of(m->cond.gd0);
   snprintf(m->road, sizeof m->road, c ? "%c" : "custom", c);
@@ -572,7 +574,7 @@ int rc_cli_model_finish(rc_cli_model *m)
   if (m->iri > 0) {
     m->cond.gd0 = rc_iri_to_gd0(m->iri, m->cond.waviness);
     char text[64];
-    snprintf(text, sizeof text, "%g m/km (G_d(n0) = %g m^3)", m->iri, m->cond.gd0);
+    snprintf(text, sizeof text, "an IRI of %g m/km, G_d(n0) = %.3g m^3,", m->iri, m->cond.gd0);
     if (rc_cli_gd0_refused("--iri", text, m->cond.gd0))
       return RC_EXIT_USAGE;
   }

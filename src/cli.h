@@ -95,9 +95,9 @@ int rc_cli_parse_model(int argc, char **argv, const char *const *help, rc_format
 
 /* Parse a number for an option, printing `ridecomfort: OPT: 'X' is not a number`. */
 int rc_cli_number(const char *option, const char *text, double *value);
-/* 0 when G_d(n0) is in RC_GD0_MIN..RC_GD0_MAX; else -1 after "OPTION: 'TEXT' is
- * outside the roughness the model takes, ..." */
-int rc_cli_gd0_refused(const char *option, const char *text, double gd0);
+/* 0 when G_d(n0) is in RC_GD0_MIN..RC_GD0_MAX; else -1 after "OPTION: WHAT is
+ * outside the roughness the model takes, ..." (WHAT as given: "'2'") */
+int rc_cli_gd0_refused(const char *option, const char *what, double gd0);
 
 /* The names of a table joined for a message: "a, b, c or d" (sep ", ", last " or ")
  * or "a b c d" (both " "). Returns buf. */

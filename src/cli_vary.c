@@ -164,7 +164,9 @@ static int parse_at(rc_cli_vary *s, size_t k, const char *text)
       rc_error("--at: '%s': the road is a class A..H or a positive G_d(n0) in m^3", text);
       return -1;
     }
-    if (rc_cli_gd0_refused("--at", text, c->gd0))
+    char what[80];
+    snprintf(what, sizeof what, "'%.64s'", text);
+    if (rc_cli_gd0_refused("--at", what, c->gd0))
       return -1;
     const char cls = rc_road_class_of(c->gd0);
     snprintf(s->road[k], sizeof s->road[k], cls ? "%c" : "custom", cls);

@@ -78,7 +78,7 @@ expect_error "--gd0 past the upper end" \
   "^ridecomfort: --gd0: '1.000001' is outside the roughness the model takes, 1e-09 to 1 m^3 per cycle/m (ISO 8608 class A's mean is 1.6e-05, class H's 0.262)$" \
   eval --gd0 1.000001
 expect_error "--gd0 under the lower end" "^ridecomfort: --gd0: '9.9e-10' is outside the roughness" eval --gd0 9.9e-10
-expect_error "an --iri past class H" "^ridecomfort: --iri: '1e+06 m/km (G_d(n0) = [0-9.e+]* m^3)' is outside the roughness" eval --iri 1e6
+expect_error "an --iri past class H" "^ridecomfort: --iri: an IRI of 1e+06 m/km, G_d(n0) = [0-9.e+]* m^3, is outside the roughness" eval --iri 1e6
 expect_error "an optimize condition past class H" "^ridecomfort: --at: '60/2' is outside the roughness" \
   optimize --vary c_sf --minimize seat --at 60/2
 
