@@ -190,6 +190,18 @@ int rc_cli_number(const char *option, const char *text, double *value)
   return 0;
 }
 
+int rc_cli_number_in(const char *option, const char *text, double lo, double hi,
+                     const char *unit, double *value)
+{
+  if (rc_cli_number(option, text, value))
+    return -1;
+  if (!(*value >= lo && *value <= hi)) {
+    rc_error("%s: '%s' is outside %g-%g %s", option, text, lo, hi, unit);
+    return -1;
+  }
+  return 0;
+}
+
 int rc_cli_format(const char *text, rc_format *format)
 {
   static const char *const names[] = {"text", "csv", "json"};

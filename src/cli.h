@@ -95,6 +95,10 @@ int rc_cli_parse_model(int argc, char **argv, const char *const *help, rc_format
 
 /* Parse a number for an option, printing `ridecomfort: OPT: 'X' is not a number`. */
 int rc_cli_number(const char *option, const char *text, double *value);
+/* rc_cli_number within LO..HI (both taken): else -1 after "OPTION: 'TEXT' is outside
+ * LO-HI UNIT". */
+int rc_cli_number_in(const char *option, const char *text, double lo, double hi,
+                     const char *unit, double *value);
 /* 0 when G_d(n0) is in RC_GD0_MIN..RC_GD0_MAX; else -1 after "OPTION: WHAT is
  * outside the roughness the model takes, ..." (WHAT as given: "'2'") */
 int rc_cli_gd0_refused(const char *option, const char *what, double gd0);

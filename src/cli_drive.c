@@ -48,15 +48,8 @@ static int drive_option(void *ctx, int argc, char **argv, int *i)
     return o->out_path = v, 1;
   if ((v = rc_cli_value("--output", argc, argv, i, &bad)))
     return rc_io_outputs("--output", v, o->outs, &o->n_outs) ? -1 : 1;
-  if ((v = rc_cli_value("--rate", argc, argv, i, &bad))) {
-    if (rc_cli_number("--rate", v, &o->rate))
-      return -1;
-    if (!(o->rate >= 20 && o->rate <= 100000)) {
-      rc_error("--rate: '%s' is outside 20-100000 Hz", v);
-      return -1;
-    }
-    return 1;
-  }
+  if ((v = rc_cli_value("--rate", argc, argv, i, &bad)))
+    return rc_cli_number_in("--rate", v, 20, 100000, "Hz", &o->rate) ? -1 : 1;
   if ((v = rc_cli_value("--exposure", argc, argv, i, &bad))) {
     if (rc_cli_number("--exposure", v, &o->exposure))
       return -1;

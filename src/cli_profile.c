@@ -68,15 +68,8 @@ static int profile_option(void *ctx, int argc, char **argv, int *i)
     return o->out_path = v, 1;
   if ((v = rc_cli_value("--write-profile", argc, argv, i, &bad)))
     return o->profile_out = v, 1;
-  if ((v = rc_cli_value("--spacing", argc, argv, i, &bad))) {
-    if (rc_cli_number("--spacing", v, &o->spacing))
-      return -1;
-    if (!(o->spacing >= 1e-3 && o->spacing <= 1)) {
-      rc_error("--spacing: '%s' is outside 0.001-1 m", v);
-      return -1;
-    }
-    return 1;
-  }
+  if ((v = rc_cli_value("--spacing", argc, argv, i, &bad)))
+    return rc_cli_number_in("--spacing", v, 1e-3, 1, "m", &o->spacing) ? -1 : 1;
   if ((v = rc_cli_value("--segment", argc, argv, i, &bad))) {
     if (rc_cli_number("--segment", v, &o->segment))
       return -1;

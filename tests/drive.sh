@@ -53,6 +53,10 @@ expect_error "bad elevation: file, line, field" 'num.csv:3: left' drive --profil
 expect_error "missing profile file" 'nofile.csv' drive --profile nofile.csv
 expect_error "profile and road class together" 'not both' drive --profile "$sample" --road B
 expect_error "bad event kind" '--event' drive --event bumpy:0.05:0.5@5
+expect_error "a rate under 20 Hz" "^ridecomfort: --rate: '19.5' is outside 20-100000 Hz$" drive --rate 19.5
+expect_error "a rate over 100 kHz" "^ridecomfort: --rate: '1e6' is outside 20-100000 Hz$" drive --rate 1e6
+expect_error "a profile spacing over 1 m" "^ridecomfort: --spacing: '1.5' is outside 0.001-1 m$" profile --spacing 1.5
+expect_error "a profile spacing under 1 mm" "^ridecomfort: --spacing: '0.0009' is outside 0.001-1 m$" profile --spacing 0.0009
 expect_error "event without distance" '--event' drive --event bump:0.05:0.5
 expect_error "negative height" '--event' drive --event bump:-1:0.5@5
 expect_error "--length and --duration" 'not both' drive --length 10 --duration 10
