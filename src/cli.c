@@ -121,6 +121,25 @@ const char *rc_cli_value(const char *name, int argc, char **argv, int *i, int *b
   return argv[++*i];
 }
 
+int rc_cli_speeds_option(rc_cli_model *m, int argc, char **argv, int *i, int *given)
+{
+  int bad = 0;
+  const char *v = rc_cli_value("--speeds", argc, argv, i, &bad);
+  if (bad)
+    return -1;
+  if (!v) {
+    if (!strncmp(argv[*i], "--speed", 7))
+      *given = 1;
+    return 0;
+  }
+  char buf[1100];   /* parse_speeds copies the values out */
+  snprintf(buf, sizeof buf, "--speed=%s", v);
+  char *fake[1] = {buf};
+  int j = 0;
+  *given = 1;
+  return rc_cli_model_option(m, 1, fake, &j);
+}
+
 int rc_cli_parse(int argc, char **argv, const char *const *help, rc_format *format,
                  rc_cli_take take, void *ctx)
 {

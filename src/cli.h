@@ -65,6 +65,9 @@ void rc_cli_params_text_named(rc_buf *b, const rc_params *p, const char *name);
  * value (advancing *i when it was the next argument) or NULL when argv[*i] is not
  * `name`. Prints and sets *bad when the value is missing. */
 const char *rc_cli_value(const char *name, int argc, char **argv, int *i, int *bad);
+/* --speeds LIST at argv[*i], the studies' spelling of the model option --speed: 1
+ * taken into m, 0 not --speeds, -1 bad. *given is set by it or any --speed option. */
+int rc_cli_speeds_option(rc_cli_model *m, int argc, char **argv, int *i, int *given);
 /* Appends v to a repeatable option's list of at most max; -1 with one line naming
  * `option` when it is full. */
 int rc_cli_push(const char **list, size_t *n, size_t max, const char *option, const char *v);

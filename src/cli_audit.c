@@ -50,20 +50,11 @@ static int take_option(void *ctx, int argc, char **argv, int *i)
 {
   audit_opts *o = ctx;
   int bad = 0;
-  const char *v = rc_cli_value("--speeds", argc, argv, i, &bad);
-  if (bad)
-    return -1;
-  if (v) {
-    char buf[1100];
-    snprintf(buf, sizeof buf, "--speed=%s", v);
-    char *fake[1] = {buf};
-    int j = 0;
-    o->speeds_given = 1;
-    return rc_cli_model_option(o->m, 1, fake, &j);
-  }
-  if (!strncmp(argv[*i], "--speed", 7))
-    o->speeds_given = 1;
-  int r = rc_cli_model_option(o->m, argc, argv, i);
+  const char *v;
+  int r = rc_cli_speeds_option(o->m, argc, argv, i, &o->speeds_given);
+  if (r)
+    return r;
+  r = rc_cli_model_option(o->m, argc, argv, i);
   if (r)
     return r;
   if ((r = rc_cli_design_option(&o->design, argc, argv, i)))

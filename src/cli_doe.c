@@ -155,38 +155,18 @@ typedef struct {
   int force;            /* -o DIR: replace an existing DIR */
 } doe_opts;
 
-/* A whole number of decimal digits only (no sign, blank or hexadecimal), up to end. */
-
 static int doe_option(doe_opts *o, rc_cli_model *m, int argc, char **argv, int *i)
 {
   int bad = 0;
   const char *v;
-  if (!strncmp(argv[*i], "--speed", 7)) {
-    o->speeds_given = 1;
-    if (!strncmp(argv[*i], "--speeds", 8)) {
-      /* --speeds is the spelling of the model option --speed */
-      char buf[1100];   /* parse_speeds copies the values out */
-      const char *val = argv[*i][8] == '=' ? argv[*i] + 9 : NULL;
-      if (!argv[*i][8] || val) {
-        if (!val) {
-          if (*i + 1 >= argc) {
-            rc_error("--speeds needs a value");
-            return -1;
-          }
-          val = argv[++*i];
-        }
-        snprintf(buf, sizeof buf, "--speed=%s", val);
-        char *fake[1] = {buf};
-        int j = 0;
-        return rc_cli_model_option(m, 1, fake, &j);
-      }
-    }
-  }
+  int r = rc_cli_speeds_option(m, argc, argv, i, &o->speeds_given);
+  if (r)
+    return r;
   if (!strcmp(argv[*i], "--timing"))
     return o->timing = 1, 1;
   if (!strcmp(argv[*i], "--force"))
     return o->force = 1, 1;
-  int r = rc_cli_model_option(m, argc, argv, i);
+  r = rc_cli_model_option(m, argc, argv, i);
   if (r)
     return r;
   if ((r = rc_cli_design_option(&o->design, argc, argv, i)))

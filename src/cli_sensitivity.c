@@ -75,23 +75,6 @@ static int parse_count(const char *opt, const char *v, double lo, double hi, dou
   return 0;
 }
 
-/* --speeds is doe's spelling of the model option --speed. */
-static int speeds_option(sens_opts *o, rc_cli_model *m, int argc, char **argv, int *i)
-{
-  int bad = 0;
-  const char *v = rc_cli_value("--speeds", argc, argv, i, &bad);
-  if (bad)
-    return -1;
-  if (!v)
-    return 0;
-  char buf[1100];
-  snprintf(buf, sizeof buf, "--speed=%s", v);
-  char *fake[1] = {buf};
-  int j = 0;
-  o->speeds_given = 1;
-  return rc_cli_model_option(m, 1, fake, &j);
-}
-
 typedef struct {
   sens_opts *o;
   rc_cli_model *m;
@@ -101,11 +84,9 @@ static int take_option(void *ctx, int argc, char **argv, int *i)
 {
   sens_args *a = ctx;
   sens_opts *o = a->o;
-  int r = speeds_option(o, a->m, argc, argv, i);
+  int r = rc_cli_speeds_option(a->m, argc, argv, i, &o->speeds_given);
   if (r)
     return r;
-  if (!strncmp(argv[*i], "--speed", 7))
-    o->speeds_given = 1;
   if ((r = rc_cli_model_option(a->m, argc, argv, i)))
     return r;
   int bad = 0;
