@@ -51,15 +51,8 @@ static int take_option(void *ctx, int argc, char **argv, int *i)
   audit_opts *o = ctx;
   int bad = 0;
   const char *v;
-  int r = rc_cli_speeds_option(o->m, argc, argv, i, &o->speeds_given);
+  const int r = rc_cli_study_option(o->m, &o->design, &o->an, &o->speeds_given, argc, argv, i);
   if (r)
-    return r;
-  r = rc_cli_model_option(o->m, argc, argv, i);
-  if (r)
-    return r;
-  if ((r = rc_cli_design_option(&o->design, argc, argv, i)))
-    return r;
-  if ((r = rc_cli_analysis_option(&o->an, argc, argv, i)))
     return r;
   if ((v = rc_cli_value("-o", argc, argv, i, &bad)))
     return o->out = v, 1;

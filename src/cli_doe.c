@@ -159,19 +159,12 @@ static int doe_option(doe_opts *o, rc_cli_model *m, int argc, char **argv, int *
 {
   int bad = 0;
   const char *v;
-  int r = rc_cli_speeds_option(m, argc, argv, i, &o->speeds_given);
-  if (r)
-    return r;
   if (!strcmp(argv[*i], "--timing"))
     return o->timing = 1, 1;
   if (!strcmp(argv[*i], "--force"))
     return o->force = 1, 1;
-  r = rc_cli_model_option(m, argc, argv, i);
+  const int r = rc_cli_study_option(m, &o->design, &o->an, &o->speeds_given, argc, argv, i);
   if (r)
-    return r;
-  if ((r = rc_cli_design_option(&o->design, argc, argv, i)))
-    return r;
-  if ((r = rc_cli_analysis_option(&o->an, argc, argv, i)))
     return r;
   if ((v = rc_cli_value("-o", argc, argv, i, &bad)))
     return o->out_dir = v, 1;

@@ -948,3 +948,16 @@ void rc_cli_study_begin(rc_study *s, rc_io_progress *ps, const rc_cli_model *m, 
   s->progress = rc_io_progress_fn;
   s->progress_ctx = ps;
 }
+
+int rc_cli_study_option(rc_cli_model *m, rc_cli_design_opts *design, rc_cli_analysis_opts *an,
+                        int *speeds_given, int argc, char **argv, int *i)
+{
+  int r = rc_cli_speeds_option(m, argc, argv, i, speeds_given);
+  if (!r)
+    r = rc_cli_model_option(m, argc, argv, i);
+  if (!r)
+    r = rc_cli_design_option(design, argc, argv, i);
+  if (!r)
+    r = rc_cli_analysis_option(an, argc, argv, i);
+  return r;
+}
