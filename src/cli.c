@@ -121,6 +121,12 @@ const char *rc_cli_value(const char *name, int argc, char **argv, int *i, int *b
   return argv[++*i];
 }
 
+const char *rc_cli_output_file(int argc, char **argv, int *i, int *bad)
+{
+  const char *v = rc_cli_value("-o", argc, argv, i, bad);
+  return v || *bad ? v : rc_cli_value("--output", argc, argv, i, bad);
+}
+
 int rc_cli_speeds_option(rc_cli_model *m, int argc, char **argv, int *i, int *given)
 {
   int bad = 0;

@@ -65,6 +65,8 @@ void rc_cli_params_text_named(rc_buf *b, const rc_params *p, const char *name);
  * value (advancing *i when it was the next argument) or NULL when argv[*i] is not
  * `name`. Prints and sets *bad when the value is missing. */
 const char *rc_cli_value(const char *name, int argc, char **argv, int *i, int *bad);
+/* The value of -o FILE or its long spelling --output FILE (rc_cli_value). */
+const char *rc_cli_output_file(int argc, char **argv, int *i, int *bad);
 /* --speeds LIST at argv[*i], the studies' spelling of the model option --speed: 1
  * taken into m, 0 not --speeds, -1 bad. *given is set by it or any --speed option. */
 int rc_cli_speeds_option(rc_cli_model *m, int argc, char **argv, int *i, int *given);

@@ -424,11 +424,8 @@ int rc_fig_common_option(rc_fig_opts *o, int argc, char **argv, int *i)
   int r = rc_cli_model_option(target, argc, argv, i);
   if (r)
     return r;
-  if ((v = rc_cli_value("-o", argc, argv, i, &bad)) ||
-      (!bad && (v = rc_cli_value("--output", argc, argv, i, &bad)))) {
-    o->output = v;
-    return 1;
-  }
+  if ((v = rc_cli_output_file(argc, argv, i, &bad)))
+    return o->output = v, 1;
   if (!bad && (v = rc_cli_value("--size", argc, argv, i, &bad)))
     return rc_fig_parse_size(v, &o->width, &o->height) ? -1 : 1;
   if (!bad && !strcmp(argv[*i], "--keep-script"))

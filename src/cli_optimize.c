@@ -38,11 +38,8 @@ static int optimize_option(void *ctx, int argc, char **argv, int *i)
     o->target = v;
     return 1;
   }
-  if (!bad && ((v = rc_cli_value("-o", argc, argv, i, &bad)) ||
-               (!bad && (v = rc_cli_value("--output", argc, argv, i, &bad))))) {
-    o->output = v;
-    return 1;
-  }
+  if (!bad && (v = rc_cli_output_file(argc, argv, i, &bad)))
+    return o->output = v, 1;
   if (!bad && (v = rc_cli_value("--front", argc, argv, i, &bad))) {
     o->front = v;
     return 1;

@@ -405,8 +405,7 @@ int rc_plot_road(int argc, char **argv)
       o.table = v;
       continue;
     }
-    if (!bad && ((v = rc_cli_value("-o", argc, argv, &i, &bad)) ||
-                 (!bad && (v = rc_cli_value("--output", argc, argv, &i, &bad))))) {
+    if (!bad && (v = rc_cli_output_file(argc, argv, &i, &bad))) {
       o.output = v;
       continue;
     }

@@ -49,8 +49,7 @@ static int plot_vary_option(void *ctx, int argc, char **argv, int *i)
     return o->against = v, 1;
   if (!bad && !o->front && (v = rc_cli_value("--optimum", argc, argv, i, &bad)))
     return o->optimum = v, 1;
-  if (!bad && ((v = rc_cli_value("-o", argc, argv, i, &bad)) ||
-               (!bad && (v = rc_cli_value("--output", argc, argv, i, &bad)))))
+  if (!bad && (v = rc_cli_output_file(argc, argv, i, &bad)))
     return o->output = v, 1;
   if (!bad && (v = rc_cli_value("--size", argc, argv, i, &bad)))
     return rc_fig_parse_size(v, &o->width, &o->height) ? -1 : 1;

@@ -30,11 +30,8 @@ static int sweep_option(void *ctx, int argc, char **argv, int *i)
   const int r = rc_cli_vary_option(&o->st, argc, argv, i);
   if (r)
     return r;
-  if ((v = rc_cli_value("-o", argc, argv, i, &bad)) ||
-      (!bad && (v = rc_cli_value("--output", argc, argv, i, &bad)))) {
-    o->output = v;
-    return 1;
-  }
+  if ((v = rc_cli_output_file(argc, argv, i, &bad)))
+    return o->output = v, 1;
   if (!bad && (v = rc_cli_value("--shard", argc, argv, i, &bad)))
     return rc_io_shard(v, &o->shard, &o->n_shards) ? -1 : 1;
   if (!bad && (v = rc_cli_value("--threads", argc, argv, i, &bad)))
