@@ -29,7 +29,25 @@ start() {
 }
 # fresh: start without the recovery files of sessions killed before (no offer to
 # answer): the last session is hung up first, and has written its file, before they go
-fresh() { T kill-server >/dev/null 2>&1; sleep 0.5; rm -rf "$tmp/state"; start "$@"; }
+fresh() { hangup; rm -rf "$tmp/state"; start "$@"; }
+# hangup: end the tmux server, a hang-up for each workbench in it, and wait (up to
+# wait_ticks) until each has exited: it writes its recovery file on the way out, and
+# a file written after fresh() cleared the state would be offered to the next start
+hangup() {
+  h_kids=""
+  for h_p in $(T list-panes -a -F '#{pane_pid}' 2>/dev/null); do
+    h_kids="$h_kids $(pgrep -P "$h_p" 2>/dev/null)"
+  done
+  T kill-server >/dev/null 2>&1
+  for h_k in $h_kids; do
+    h_i=0
+    while kill -0 "$h_k" 2>/dev/null && [ "$(ps -o stat= -p "$h_k" | cut -c1)" != Z ] &&
+          [ $h_i -lt "$wait_ticks" ]; do
+      sleep 0.1
+      h_i=$((h_i + 1))
+    done
+  done
+}
 screen() { T capture-pane -p -t w 2>/dev/null; }
 # How long a wait may last, in tenths of a second: 60 s by default, since a loaded CI
 # machine (two sanitizer builds at once on two cores) has taken over 10 s for one
