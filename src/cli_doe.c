@@ -506,8 +506,11 @@ int rc_cmd_doe(int argc, char **argv)
 {
   if (argc > 1 && !strcmp(argv[1], "merge"))
     return doe_merge(argc - 1, argv + 1);
-  if (argc > 1 && !strcmp(argv[1], "audit"))
+  if (argc > 1 && !strcmp(argv[1], "audit")) {
+    char name[] = "doe audit";   /* argv[0] of the sub-command names it in messages */
+    argv[1] = name;
     return rc_cmd_doe_audit(argc - 1, argv + 1);
+  }
   doe_opts o;
   rc_cli_model m;
   doe_show show;

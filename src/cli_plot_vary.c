@@ -487,7 +487,10 @@ int rc_cmd_plot_vary(int argc, char **argv)
   memcpy(typed, argv, (size_t)argc * sizeof *typed);
   o.argc = argc;
   o.argv = typed;
-  argv[1] = argv[0];   /* the kind is read; the rest parses as a command of its own */
+  /* the kind is read; the rest parses as a command of its own, named in messages */
+  char name[16];
+  snprintf(name, sizeof name, "plot %s", o.front ? "front" : "carpet");
+  argv[1] = name;
   int status = rc_cli_parse_model(argc - 1, argv + 1, help, NULL, &m, plot_vary_option, &o);
   rc_opt_problem pb;
   if (status != RC_CLI_CONTINUE)

@@ -54,7 +54,10 @@ awk -F, 'NR > 1 && $10 != 0 { bad = 1 } END { exit bad }' f.csv; ok $? "a full f
 
 expect_error "bad response" "--response: 'zz' is not a response" doe audit --response zz
 expect_error "bad alpha" "--alpha: '2' must be between 0 and 1" doe audit --alpha 2
-expect_error "unknown option" "unknown option '--bogus'" doe audit --bogus
+expect_error "unknown option, naming doe audit's help" \
+  "^ridecomfort: doe audit: unknown option '--bogus'; see 'ridecomfort doe audit --help'$" doe audit --bogus
+expect_error "--speeds without its value" "^ridecomfort: --speeds needs a value; see 'ridecomfort doe audit --help'$" \
+  doe audit --speeds
 expect_error "a saturated fraction with --method ls" "the analysis is not possible for this design" \
   doe audit --factors k_t,k_sf,c_sr --generators c_sr=AB --method ls
 

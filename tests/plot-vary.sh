@@ -57,4 +57,8 @@ expect_error "front needs --against" "--against RESPONSE is required" plot front
 expect_error "front: two different responses" "is the response minimised" plot front --vary c_sf --minimize seat --against seat -o x.png
 expect_error "carpet: a bad --optimum file" "nosuch.params" plot carpet $grid --response seat --optimum nosuch.params -o x.png
 expect_error "plot needs -o" "-o FILE is required" plot front --vary c_sf --minimize seat --against z_e
+expect_error "carpet: an unknown option names carpet's help" \
+  "^ridecomfort: plot carpet: unknown option '--bogus'; see 'ridecomfort plot carpet --help'$" plot carpet --bogus
+expect_error "front: a value missing names front's help" \
+  "^ridecomfort: --size needs a value; see 'ridecomfort plot front --help'$" plot front --size
 done_testing
