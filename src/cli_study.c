@@ -936,7 +936,6 @@ rc_design *rc_cli_design_build(const rc_cli_design_opts *o)
   return d;
 }
 
-
 void rc_cli_study_begin(rc_study *s, rc_io_progress *ps, const rc_cli_model *m, int threads,
                         const char *title, const char *unit)
 {

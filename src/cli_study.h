@@ -125,13 +125,13 @@ int rc_cli_analysis_option(rc_cli_analysis_opts *o, int argc, char **argv, int *
 /* The fit options of the analysis options. */
 void rc_cli_analysis_fit_options(const rc_cli_analysis_opts *ao, rc_doe_options *opt);
 
-/* A study of the model's base vehicle, range and conditions at its speeds, on
- * `threads` threads, reporting progress through *ps as "TITLE: N/M UNIT" (begun
- * here; the caller ends it after the run). */
 /* The options of a study command (doe, doe audit): --speeds and the model's, the
  * design's and the analysis's options. 1 taken, 0 none of them, -1 bad. */
 int rc_cli_study_option(rc_cli_model *m, rc_cli_design_opts *design, rc_cli_analysis_opts *an,
                         int *speeds_given, int argc, char **argv, int *i);
+/* A study of the model's base vehicle, range and conditions at its speeds, on
+ * `threads` threads, reporting progress through *ps as "TITLE: N/M UNIT" (begun
+ * here; the caller ends it after the run). */
 void rc_cli_study_begin(rc_study *s, rc_io_progress *ps, const rc_cli_model *m, int threads,
                         const char *title, const char *unit);
 

@@ -307,8 +307,8 @@ void rc_conditions_default(rc_conditions *c)
 rc_status rc_conditions_check(const rc_conditions *c)
 {
   if (!(c->speed_kmh >= RC_SPEED_MIN_KMH && c->speed_kmh <= RC_SPEED_MAX_KMH) ||
-      !(c->gd0 >= RC_GD0_MIN && c->gd0 <= RC_GD0_MAX) || !isfinite(c->waviness) || c->weighting < 0 ||
-      c->weighting >= RC_N_WEIGHTINGS ||
+      !(c->gd0 >= RC_GD0_MIN && c->gd0 <= RC_GD0_MAX) || !isfinite(c->waviness) ||
+      c->weighting < 0 || c->weighting >= RC_N_WEIGHTINGS ||
       !(c->f1 >= RC_BAND_MIN_HZ && c->f1 < c->f2 && c->f2 <= RC_BAND_MAX_HZ) ||
       (c->coherence_model != RC_COHERENCE_PAPER &&
        !(c->coherence_model == RC_COHERENCE_CONSTANT && c->coherence >= 0 && c->coherence <= 1)))
