@@ -304,7 +304,7 @@ static int plot_finish_args(rc_fig_opts *o)
   if (st == RC_EXIT_OK && o->has_baseline)
     st = rc_cli_model_finish(&o->b);
   if (st == RC_EXIT_OK && rc_conditions_check(&o->m.cond) != RC_OK) {
-    rc_error("plot: %s", rc_strerror(RC_ERR_RANGE));
+    rc_error("plot: %s", rc_conditions_problem(&o->m.cond));
     st = RC_EXIT_USAGE;
   }
   return st;

@@ -868,7 +868,7 @@ static int parse_report_args(rc_fig_opts *o, int argc, char **argv, int *force,
   }
   int st = rc_cli_model_finish(&o->m);
   if (st == RC_EXIT_OK && rc_conditions_check(&o->m.cond) != RC_OK) {
-    rc_error("report: %s", rc_strerror(RC_ERR_RANGE));
+    rc_error("report: %s", rc_conditions_problem(&o->m.cond));
     st = RC_EXIT_USAGE;
   }
   if (st == RC_EXIT_OK && *speeds_given && o->m.n_speeds > REPORT_MAX_SPEEDS) {

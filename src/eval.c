@@ -304,16 +304,28 @@ void rc_conditions_default(rc_conditions *c)
   c->coherence = 0;
 }
 
+/* The ranges' texts follow the macros above and RC_GD0_MIN/MAX in rc.h. */
+const char *rc_conditions_problem(const rc_conditions *c)
+{
+  if (!(c->speed_kmh >= RC_SPEED_MIN_KMH && c->speed_kmh <= RC_SPEED_MAX_KMH))
+    return "the speed must be 1 to 1000 km/h";
+  if (!(c->gd0 >= RC_GD0_MIN && c->gd0 <= RC_GD0_MAX))
+    return "G_d(n0) must be 1e-09 to 1 m^3 (class A 1.6e-05, H 0.262)";
+  if (!isfinite(c->waviness))
+    return "the waviness must be a finite number";
+  if (c->weighting < 0 || c->weighting >= RC_N_WEIGHTINGS)
+    return "the weighting is not one of wb, wk, wd, none";
+  if (!(c->f1 >= RC_BAND_MIN_HZ && c->f1 < c->f2 && c->f2 <= RC_BAND_MAX_HZ))
+    return "the band must be 0.01 <= F1 < F2 <= 1000 Hz";
+  if (c->coherence_model != RC_COHERENCE_PAPER &&
+      !(c->coherence_model == RC_COHERENCE_CONSTANT && c->coherence >= 0 && c->coherence <= 1))
+    return "the coherence must be paper or 0 to 1";
+  return NULL;
+}
+
 rc_status rc_conditions_check(const rc_conditions *c)
 {
-  if (!(c->speed_kmh >= RC_SPEED_MIN_KMH && c->speed_kmh <= RC_SPEED_MAX_KMH) ||
-      !(c->gd0 >= RC_GD0_MIN && c->gd0 <= RC_GD0_MAX) || !isfinite(c->waviness) ||
-      c->weighting < 0 || c->weighting >= RC_N_WEIGHTINGS ||
-      !(c->f1 >= RC_BAND_MIN_HZ && c->f1 < c->f2 && c->f2 <= RC_BAND_MAX_HZ) ||
-      (c->coherence_model != RC_COHERENCE_PAPER &&
-       !(c->coherence_model == RC_COHERENCE_CONSTANT && c->coherence >= 0 && c->coherence <= 1)))
-    return RC_ERR_RANGE;
-  return RC_OK;
+  return rc_conditions_problem(c) ? RC_ERR_RANGE : RC_OK;
 }
 
 /* The QK15 nodes of panel i on ln f (integral g df = integral g f d(ln f)) and

@@ -398,6 +398,9 @@ void rc_conditions_default(rc_conditions *c);   /* 60 km/h, class B, w 2, Wb, 0.
 /* RC_ERR_RANGE unless speed, G_d(n0) (RC_GD0_MIN..RC_GD0_MAX), waviness, weighting,
  * band and coherence are each in the model's range. */
 rc_status rc_conditions_check(const rc_conditions *c);
+/* What rc_conditions_check refuses, in words ("the speed must be 1 to 1000 km/h"):
+ * the first condition out of its range, or NULL when all are in range. */
+const char *rc_conditions_problem(const rc_conditions *c);
 
 typedef struct {
   double seat_rms;                      /* weighted, m/s^2 */

@@ -154,14 +154,7 @@ static rc_status commit(rc_tui_state *s, const rc_tui_snapshot *next, char *msg,
   }
   st = rc_conditions_check(&next->now.cond);
   if (st != RC_OK) {
-    const rc_conditions *c = &next->now.cond;
-    if (!(c->gd0 >= RC_GD0_MIN && c->gd0 <= RC_GD0_MAX))
-      say(msg, size, "G_d(n0) must be %g to %g m^3 (class A 1.6e-05, H 0.262); value kept",
-          RC_GD0_MIN, RC_GD0_MAX);
-    else if (!(c->speed_kmh > 0))
-      say(msg, size, "speed must be > 0 km/h; value kept");
-    else
-      say(msg, size, "band outside what the model evaluates; value kept");
+    say(msg, size, "%s; value kept", rc_conditions_problem(&next->now.cond));
     return st;
   }
   rc_tui_snapshot cur = *next;

@@ -398,7 +398,14 @@ static void check_conditions(void)
     c.speed_kmh = bad[k].speed, c.gd0 = bad[k].gd0, c.waviness = bad[k].waviness;
     c.f1 = bad[k].f1, c.f2 = bad[k].f2, c.weighting = (rc_weighting)bad[k].weighting;
     is_int(rc_conditions_check(&c), RC_ERR_RANGE, "rc_conditions_check rejects %s", bad[k].what);
+    /* the words name the condition: "speed ..." -> "the speed must be 1 to 1000 km/h" */
+    char field[16];
+    snprintf(field, sizeof field, "%.*s", (int)strcspn(bad[k].what, " "), bad[k].what);
+    const char *why = rc_conditions_problem(&c);
+    ok(why && strstr(why, field), "and says why in words, naming the %s: %s", field,
+       why ? why : "(none)");
   }
+  ok(rc_conditions_problem(&good) == NULL, "the default conditions have no problem to name");
   c = good;
   c.gd0 = 1;
   is_int(rc_conditions_check(&c), RC_OK, "rc_conditions_check takes G_d(n0) = 1 m^3, the upper end");

@@ -220,6 +220,11 @@ static void test_typed(void)
      "speed has no coded level");
   ok(rc_tui_set_text(&s, kind_row(RC_TUI_ROW_SPEED), "0", msg, sizeof msg) != RC_OK,
      "speed 0 is refused");
+  const double speed_before = s.now.cond.speed_kmh;
+  ok(rc_tui_set_text(&s, kind_row(RC_TUI_ROW_SPEED), "2000", msg, sizeof msg) != RC_OK &&
+         s.now.cond.speed_kmh == speed_before &&
+         !strcmp(msg, "the speed must be 1 to 1000 km/h; value kept"),
+     "speed 2000 km/h is refused for the speed, the speed kept: %s", msg);
   rc_tui_set_text(&s, kind_row(RC_TUI_ROW_ROAD), "e", msg, sizeof msg);
   is_double_rel(s.now.cond.gd0, 4096e-6, 1e-12, "road E: 16e-6 x 4^4 = 4096e-6 m^3");
   rc_tui_set_text(&s, kind_row(RC_TUI_ROW_ROAD), "2e-5", msg, sizeof msg);
