@@ -406,6 +406,16 @@ static void check_conditions(void)
        why ? why : "(none)");
   }
   ok(rc_conditions_problem(&good) == NULL, "the default conditions have no problem to name");
+  {
+    /* the words give the range rc.h sets, not a copy that could drift from it */
+    char range[64];
+    snprintf(range, sizeof range, "%g to %g m^3", RC_GD0_MIN, RC_GD0_MAX);
+    c = good;
+    c.gd0 = 2 * RC_GD0_MAX;
+    const char *why = rc_conditions_problem(&c);
+    ok(why && strstr(why, range), "G_d(n0)'s words give RC_GD0_MIN..MAX (%s): %s", range,
+       why ? why : "(none)");
+  }
   c = good;
   c.gd0 = 1;
   is_int(rc_conditions_check(&c), RC_OK, "rc_conditions_check takes G_d(n0) = 1 m^3, the upper end");
